@@ -1,5 +1,6 @@
 # gotiga_cli: the command framework (options, exit codes, logging, output).
-gotiga_module(cli DEPENDS gotiga::models gotiga::importers Boost::program_options spdlog::spdlog)
+gotiga_module(cli DEPENDS gotiga::models gotiga::importers gotiga::exporters gotiga::golog gotiga::mtl2ta
+                           gotiga::solver Boost::program_options spdlog::spdlog)
 
 # The executable compiles the subcommands directly (not through a static
 # library) so that their self-registration objects are always linked in.

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "gotiga/cli/command.hpp"
+#include "gotiga/cli/mtl_vocabulary.hpp"
 #include "gotiga/exporters/dot.hpp"
 #include "gotiga/exporters/uppaal_xml.hpp"
 #include "gotiga/golog/checker.hpp"
@@ -26,26 +27,6 @@ namespace {
 
 void print_diagnostics(const models::Diagnostics& diagnostics) {
   for (const auto& d : diagnostics.all()) std::cerr << d.format() << "\n";
-}
-
-// The names a constraint may use from the program (docs/program-interface.md).
-mtl2ta::Vocabulary vocabulary_of(const golog::Theory& theory) {
-  mtl2ta::Vocabulary v;
-  for (const auto& d : theory.domains()) v.domains.push_back({d.name, d.objects});
-  auto domains = [&](const std::vector<golog::DomainId>& params) {
-    std::vector<std::string> out;
-    for (golog::DomainId id : params) out.push_back(theory.domains()[static_cast<std::size_t>(id)].name);
-    return out;
-  };
-  for (const auto& f : theory.fluents()) v.fluents.push_back({f.name, domains(f.params)});
-  for (const auto& a : theory.actions()) {
-    mtl2ta::Signature s{a.name, domains(a.params)};
-    if (a.kind == golog::ActionKind::durative)
-      v.durative_actions.push_back(s);
-    else
-      v.instant_actions.push_back(s);
-  }
-  return v;
 }
 
 // Identifier atoms must be fluents or globals of the platform.
@@ -85,7 +66,7 @@ int run_mtl(const po::variables_map& vm) {
   mtl2ta::Vocabulary vocabulary;
   if (vm.count("program")) {
     golog::CheckedProgram program = golog::load_program_file(vm["program"].as<std::string>(), diagnostics);
-    vocabulary = vocabulary_of(*program.theory);
+    vocabulary = mtl_vocabulary(*program.theory);
   } else {
     spdlog::warn("no --program: Golog atoms cannot be checked; bare names are taken as platform booleans");
   }

@@ -92,8 +92,14 @@ void check_against_successor_state_axioms(const models::Network& net) {
     EXPECT_EQ(e.controllable, action.rfind("s_", 0) == 0) << action;
     State expected = successor(state, action);
     State actual = state;
+    // Both actions are timed (program.golog): a start resets the clock, an end is bounded by it.
+    if (action.rfind("s_", 0) == 0) {
+      EXPECT_EQ(updates["c0"], "0") << action;
+    } else {
+      EXPECT_NE(e.guard.text.find("c0 <= "), std::string::npos) << action;
+    }
     for (const auto& [lhs, rhs] : updates) {
-      if (lhs == "program_action" || lhs == "program_final") continue;
+      if (lhs == "program_action" || lhs == "program_final" || lhs == "c0") continue;
       ASSERT_TRUE(actual.count(lhs)) << "unexpected update of " << lhs;
       ASSERT_TRUE(rhs == "true" || rhs == "false");
       EXPECT_NE(actual[lhs], rhs == "true") << action << " assigns an unchanged atom " << lhs;
@@ -124,7 +130,7 @@ TEST(CarrierBot, UnfoldsToFiveLocationsAndFourEdges) {
   EXPECT_EQ(r.unfolding.report.edges, 4U);
   EXPECT_EQ(r.unfolding.report.final_locations, 1U);
   EXPECT_EQ(r.unfolding.report.dead_ends, 0U);
-  EXPECT_EQ(r.unfolding.report.clocks, 0U);
+  EXPECT_EQ(r.unfolding.report.clocks, 1U);  // goto and pick never run at once: one clock
   EXPECT_EQ(r.unfolding.report.atoms, 10U);  // RAt x2, At x2, Holding x1, Perf x5 (reference note 4.1)
   EXPECT_TRUE(r.unfolding.configurations[4].final);
   EXPECT_EQ(r.network.templates[0].locations[4].comment, "{RAt(m2), Holding(o1)} nil (final)");

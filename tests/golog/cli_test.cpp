@@ -23,7 +23,7 @@ TEST(GologCli, WritesXmlAndDotAndPrintsTheSize) {
   auto r = run_gotiga("golog '" + golog::testing::example_path("carrier-bot") + "' -o '" + xml + "' --dot '" +
                       dot + "'");
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("5 locations, 4 edges, 0 clocks, 10 atoms, 1 final, 0 dead ends"), std::string::npos)
+  EXPECT_NE(r.out.find("5 locations, 4 edges, 1 clocks, 10 atoms, 1 final, 0 dead ends"), std::string::npos)
       << r.out;
   std::string text = gotiga::testing::slurp(xml);
   EXPECT_NE(text.find(">Program</name>"), std::string::npos);

@@ -63,13 +63,14 @@ TEST(PtaIntegration, CarrierBotObserversReadThePtaGlobals) {
 
   // Eq. 11 can never be violated (never calibrating). Eq. 10 (pointwise): every step
   // before s_pick(o1) is an uncalibrated position, so the pick is allowed only more
-  // than 10 after the last of them (e_goto): finishing needs more than 10 time units.
+  // than 10 after the last of them (e_goto). The drive takes at least 2 and the
+  // pick at least 1 (program.golog): finishing needs more than 13 time units.
   EXPECT_FALSE(satisfied(n, "E<> obs_calibrate_where_spacious_violated"));
   EXPECT_TRUE(satisfied(n, "E<> obs_no_uncalibrated_pick_violated"));
   std::string ok = "program_final && " + set.settled_predicate() + " && !(" + set.error_predicate() + ")";
   EXPECT_TRUE(satisfied(n, "E<> (" + ok + ")"));
-  EXPECT_FALSE(satisfied(n, "E<> (" + ok + " && gt <= 10)"));
-  EXPECT_TRUE(satisfied(n, "E<> (" + ok + " && gt <= 11)"));
+  EXPECT_FALSE(satisfied(n, "E<> (" + ok + " && gt <= 13)"));
+  EXPECT_TRUE(satisfied(n, "E<> (" + ok + " && gt <= 14)"));
 
   // With the arm calibrated from the start, no run violates anything and the program can finish.
   models::Network calibrated = pta.network;

@@ -1,0 +1,272 @@
+// `gotiga synth --program P.golog --platform R.xml --constraints C.mtl`: the
+// main job. The program automaton, the platform and the observers are solved
+// as one timed game against
+//   control: A[ !(violated) U (program_final && observers settled) ]
+// and the verdict, the strategy and the game (for UPPAAL-TIGA) come out.
+
+#include <spdlog/spdlog.h>
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "gotiga/cli/command.hpp"
+#include "gotiga/cli/logging.hpp"
+#include "gotiga/cli/model_input.hpp"
+#include "gotiga/cli/synthesis.hpp"
+#include "gotiga/cli/synthesis_strategy.hpp"
+#include "gotiga/exporters/dot.hpp"
+#include "gotiga/exporters/uppaal_xml.hpp"
+#include "gotiga/models/file_io.hpp"
+#include "gotiga/solver/game/game_solver.hpp"
+#include "gotiga/solver/game/strategy.hpp"
+
+namespace gotiga::cli {
+namespace {
+
+namespace lang = models::language;
+namespace game = solver::game;
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+long peak_memory_kib() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss;  // KiB on Linux
+}
+
+SynthesisInputs inputs_of(const po::variables_map& vm) {
+  SynthesisInputs in;
+  if (vm.count("program")) in.program_file = vm["program"].as<std::string>();
+  if (vm.count("platform")) in.platform_files = vm["platform"].as<std::vector<std::string>>();
+  if (vm.count("constraints")) in.constraints_file = vm["constraints"].as<std::string>();
+  if (vm.count("goal")) in.goal = vm["goal"].as<std::string>();
+  const long cap = vm["max-locations"].as<long>();
+  if (cap <= 0) throw models::InputError({}, "--max-locations must be positive, got " + std::to_string(cap));
+  in.max_program_locations = static_cast<std::size_t>(cap);
+  return in;
+}
+
+void write_dot(const std::string& path, const std::string& text, bool png,
+               std::vector<std::string>& written) {
+  models::write_file_atomically(path, text);
+  written.push_back(path);
+  if (!png) return;
+  const std::string image = path.substr(0, path.size() - 4) + ".png";
+  const std::string command =
+      "dot -Tpng -o '" + image + ".tmp' '" + path + "' && mv '" + image + ".tmp' '" + image + "'";
+  if (std::system(command.c_str()) == 0)
+    written.push_back(image);
+  else
+    spdlog::warn("dot could not draw {}", path);
+}
+
+bool graphviz_installed() {
+  return std::system("command -v dot >/dev/null 2>&1") == 0;
+}
+
+int run_synth(const po::variables_map& vm) {
+  const auto total_start = std::chrono::steady_clock::now();
+  const bool json = vm.count("json") > 0;
+  std::string strategy_format = vm.count("strategy") ? vm["strategy"].as<std::string>() : "";
+  if (!strategy_format.empty() && strategy_format != "text" && strategy_format != "json" &&
+      strategy_format != "dot")
+    throw models::InputError({}, "--strategy must be text, json or dot, not '" + strategy_format + "'");
+  exporters::ExportOptions export_options;
+  export_options.profile = exporters::parse_profile(vm["profile"].as<std::string>());
+  const std::string algorithm = vm["algorithm"].as<std::string>();
+  if (algorithm != "otf" && algorithm != "backward")
+    throw models::InputError({}, "--algorithm must be otf or backward, not '" + algorithm + "'");
+
+  models::Diagnostics diagnostics;
+  std::unique_ptr<SynthesisGame> g;
+  try {
+    g = build_synthesis_game(inputs_of(vm), diagnostics);
+  } catch (const models::InputError&) {
+    print_diagnostics(diagnostics);
+    throw;
+  }
+  print_diagnostics(diagnostics);
+  game::check_game_restrictions(g->system);
+
+  // Outputs that do not depend on the verdict first: a user can open the
+  // game in UPPAAL-TIGA even if solving is stopped.
+  std::vector<std::string> written;
+  if (vm.count("output")) {
+    const auto out = vm["output"].as<std::string>();
+    models::Diagnostics export_diagnostics;
+    exporters::write_uppaal_xml(out, g->network, export_options, export_diagnostics);
+    print_diagnostics(export_diagnostics);
+    written.push_back(out);
+  }
+
+  const auto solve_start = std::chrono::steady_clock::now();
+  solver::ZoneGraphOptions graph_options;
+  graph_options.extrapolation = solver::Extrapolation::lu_bounds;
+  graph_options.extra_constraints = {&g->objective.p, &g->objective.q};
+  solver::ZoneGraph graph(g->system, graph_options);
+  game::Objective objective = game::objective_of(g->objective);
+  game::SolverOptions options;
+  options.algorithm = algorithm == "otf" ? game::Algorithm::on_the_fly : game::Algorithm::backward;
+  options.backward_first = objective.kind == game::ObjectiveKind::reachability;
+  options.max_states = vm["max-states"].as<std::size_t>();
+  if (stderr_is_terminal() && !json) {
+    options.progress = [solve_start](std::size_t states, std::size_t waiting) {
+      std::cerr << "\r  states " << states << ", waiting " << waiting << ", "
+                << static_cast<long>(seconds_since(solve_start)) << " s   " << std::flush;
+    };
+  }
+  game::GameResult result;
+  try {
+    result = game::solve(graph, objective, options);
+  } catch (const models::ResourceLimit&) {
+    if (options.progress) std::cerr << "\n";
+    throw;
+  }
+  if (options.progress) std::cerr << "\r" << std::string(60, ' ') << "\r" << std::flush;
+  const double solve_seconds = seconds_since(solve_start);
+
+  std::optional<game::Strategy> strategy;
+  std::size_t omitted = 0;
+  std::string strategy_output;
+  const bool want_dot = vm.count("dot") > 0;
+  if (!strategy_format.empty() || want_dot) {
+    strategy = game::extract_strategy(graph, result);
+    game::Strategy shown = plant_states_only(graph, *g, *strategy, omitted);
+    if (strategy_format == "text") strategy_output = synthesis_strategy_text(graph, *g, *strategy).text;
+    if (strategy_format == "json") strategy_output = game::strategy_json(graph, shown);
+    if (strategy_format == "dot") strategy_output = game::strategy_dot(graph, shown);
+    if (want_dot) {
+      const std::filesystem::path dir = vm["dot"].as<std::string>();
+      std::error_code ec;
+      std::filesystem::create_directories(dir, ec);
+      if (ec)
+        throw models::InputError({},
+                                 "cannot create the --dot directory " + dir.string() + ": " + ec.message());
+      const bool png = graphviz_installed();
+      if (!png) spdlog::info("Graphviz (dot) is not installed: writing .dot files only");
+      if (g->program)
+        write_dot((dir / "program.dot").string(), exporters::to_dot(g->part(TemplateOrigin::program)), png,
+                  written);
+      if (!g->inputs.platform_files.empty())
+        write_dot((dir / "platform.dot").string(), exporters::to_dot(g->part(TemplateOrigin::platform)), png,
+                  written);
+      if (!g->observers.observers.empty())
+        write_dot((dir / "observers.dot").string(), exporters::to_dot(g->part(TemplateOrigin::observer)), png,
+                  written);
+      write_dot((dir / "strategy.dot").string(), game::strategy_dot(graph, shown), png, written);
+    }
+  }
+  const double total_seconds = seconds_since(total_start);
+  const int code = result.winning ? exit_success : exit_not_satisfied;
+
+  std::size_t pta_locations = 0, pta_edges = 0, pta_clocks = 0;
+  if (g->unfolding) {
+    pta_locations = g->unfolding->report.locations;
+    pta_edges = g->unfolding->report.edges;
+    pta_clocks = g->unfolding->report.clocks;
+  }
+  const lang::SystemSummary sizes = g->system.summary();
+
+  if (json) {
+    std::ostringstream j;
+    j << "{\n  \"verdict\": " << json_quote(result.winning ? "winning" : "not_winning")
+      << ",\n  \"query\": " << json_quote(g->query) << ",\n  \"program\": ";
+    if (g->unfolding)
+      j << "{\"file\": " << json_quote(g->inputs.program_file) << ", \"locations\": " << pta_locations
+        << ", \"edges\": " << pta_edges << ", \"clocks\": " << pta_clocks << "}";
+    else
+      j << "null";
+    j << ",\n  \"platforms\": [";
+    for (std::size_t i = 0; i < g->inputs.platform_files.size(); ++i)
+      j << (i ? ", " : "") << json_quote(g->inputs.platform_files[i]);
+    j << "],\n  \"observers\": [";
+    for (std::size_t i = 0; i < g->observers.observers.size(); ++i) {
+      const auto& o = g->observers.observers[i];
+      j << (i ? ", " : "") << "{\"constraint\": " << json_quote(o.constraint_name)
+        << ", \"locations\": " << o.location_count() << ", \"clocks\": " << o.clocks << "}";
+    }
+    j << "],\n  \"network\": {\"processes\": " << sizes.processes << ", \"locations\": " << sizes.locations
+      << ", \"edges\": " << sizes.edges << ", \"clocks\": " << sizes.clocks
+      << ", \"variables\": " << sizes.variables << "},\n  \"states\": " << result.states
+      << ",\n  \"seconds\": {\"unfold\": " << g->unfold_seconds << ", \"compose\": " << g->compose_seconds
+      << ", \"solve\": " << solve_seconds << ", \"total\": " << total_seconds
+      << "},\n  \"peak_memory_kib\": " << peak_memory_kib() << ",\n  \"written\": [";
+    for (std::size_t i = 0; i < written.size(); ++i) j << (i ? ", " : "") << json_quote(written[i]);
+    j << "]";
+    if (strategy && strategy_format == "json") j << ",\n  \"strategy\": " << strategy_output;
+    j << ",\n  \"exit_code\": " << code << "\n}\n";
+    std::cout << j.str();
+    return code;
+  }
+
+  std::ostream& out = strategy_format == "dot" ? std::cerr : std::cout;
+  if (g->unfolding)
+    out << "program     " << g->inputs.program_file << ": PTA with " << pta_locations << " locations, "
+        << pta_edges << " edges, " << pta_clocks << " clocks\n";
+  for (const auto& p : g->inputs.platform_files) out << "platform    " << p << "\n";
+  for (const auto& o : g->observers.observers)
+    out << "constraint  " << o.constraint_name << ": observer with " << o.location_count() << " locations, "
+        << o.clocks << " clocks\n";
+  out << "game        " << sizes.processes << " processes, " << sizes.clocks << " clocks, " << result.states
+      << " symbolic states explored\n"
+      << "objective   " << g->query << "\n";
+  out << (result.winning ? "Property is satisfied: a controller exists.\n"
+                         : "Property is NOT satisfied: no controller can guarantee the objective.\n");
+  char timing[160];
+  std::snprintf(timing, sizeof timing,
+                "time        %.3f s (unfold %.3f, compose %.3f, solve %.3f), peak memory %ld KiB\n",
+                total_seconds, g->unfold_seconds, g->compose_seconds, solve_seconds, peak_memory_kib());
+  out << timing;
+  for (const auto& w : written) out << "wrote       " << w << "\n";
+  if (!strategy_output.empty()) {
+    if (strategy_format == "text") {
+      std::cout << "\n"
+                << (result.winning ? "Strategy for the controller"
+                                   : "Counter-strategy of the environment (how it defeats every controller)")
+                << (omitted ? " (" + std::to_string(omitted) + " zero-time observer states left out)" : "")
+                << ":\n";
+    }
+    std::cout << strategy_output;
+    if (strategy_format == "text") std::cout << "\n";
+  }
+  return code;
+}
+
+const CommandRegistrar registrar{Command{
+    "synth", "synthesise a controller: Golog program + platform TA + MTL constraints (the main job)",
+    "gotiga synth [--program P.golog] --platform R.xml [--platform R2.xml ...] [--constraints C.mtl] "
+    "[--goal PRED] [-o GAME.xml] [--strategy text|json|dot] [--dot DIR] [--json]",
+    [](po::options_description& options, po::positional_options_description&) {
+      options.add_options()("program", po::value<std::string>(), "the Golog program (.golog)")(
+          "platform", po::value<std::vector<std::string>>()->composing(),
+          "a platform model (UPPAAL XML); may be repeated")("constraints", po::value<std::string>(),
+                                                            "the MTL constraints (.mtl)")(
+          "goal", po::value<std::string>(),
+          "without --program: the goal predicate over the platform (default: safety only, never violate a "
+          "constraint)")("output,o", po::value<std::string>(),
+                         "write the combined game with its query as UPPAAL XML (atomically)")(
+          "profile,p", po::value<std::string>()->default_value("uppaal5"),
+          "XML profile of -o: uppaal5, uppaal4, tiga017 (tiga017 also writes a sibling .q)")(
+          "strategy", po::value<std::string>(),
+          "print the strategy (the environment's counter-strategy if no controller exists): text, json or "
+          "dot")(
+          "dot", po::value<std::string>(),
+          "write program, platform, observers and strategy as Graphviz files into this directory (PNG too "
+          "when Graphviz is installed)")("algorithm", po::value<std::string>()->default_value("otf"),
+                                         "otf (on-the-fly) or backward (naive fixed point)")(
+          "max-states", po::value<std::size_t>()->default_value(0),
+          "stop with exit 3 beyond this many symbolic states (0: no limit)")(
+          "max-locations", po::value<long>()->default_value(1'000'000),
+          "stop with exit 3 past this many program automaton locations")("json",
+                                                                         "print a JSON summary on stdout");
+    },
+    run_synth}};
+
+}  // namespace
+}  // namespace gotiga::cli

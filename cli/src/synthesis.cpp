@@ -1,0 +1,319 @@
+#include "gotiga/cli/synthesis.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <regex>
+#include <set>
+
+#include "gotiga/cli/mtl_vocabulary.hpp"
+#include "gotiga/golog/checker.hpp"
+#include "gotiga/golog/pta.hpp"
+#include "gotiga/importers/uppaal_xml.hpp"
+#include "gotiga/mtl2ta/grounding.hpp"
+#include "gotiga/mtl2ta/parser.hpp"
+
+namespace gotiga::cli {
+
+namespace lang = models::language;
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
+}
+
+// "a[3]" -> "a", "Train(0).x" stays (locals are not globals anyway).
+std::string base_name(const std::string& name) {
+  return name.substr(0, name.find('['));
+}
+
+// The global variable, clock and channel names a checked network declares.
+std::set<std::string> global_names(const lang::CheckedSystem& system) {
+  std::set<std::string> names;
+  for (const auto& v : system.variables)
+    if (v.process < 0) names.insert(base_name(v.name));
+  for (std::size_t c = 1; c < system.clocks.size(); ++c)
+    if (system.clocks[c].process < 0) names.insert(base_name(system.clocks[c].name));
+  for (const auto& ch : system.channels) names.insert(base_name(ch.name));
+  return names;
+}
+
+// The system declarations without comments, so that the regular expressions
+// below do not match inside them.
+std::string without_comments(const std::string& s) {
+  static const std::regex comments(R"(//[^\n]*|/\*[\s\S]*?\*/)");
+  return std::regex_replace(s, comments, " ");
+}
+
+// Splits a platform's system declarations into what comes before the
+// `system` line (instantiations, declarations) and the processes it lists.
+struct SystemParts {
+  std::string declarations;
+  std::vector<std::string> processes;
+};
+
+SystemParts split_system(const models::Network& platform, const std::string& file,
+                         models::Diagnostics& diagnostics) {
+  SystemParts parts;
+  const std::string text = without_comments(platform.system.text);
+  static const std::regex system_line(R"(\bsystem\b([^;]*);)");
+  std::smatch m;
+  if (!std::regex_search(text, m, system_line)) {
+    diagnostics.error(platform.system.origin.file.empty() ? models::SourceLocation{file, 0, 0, "/nta/system"}
+                                                          : platform.system.origin,
+                      "the platform has no 'system' line naming its processes");
+    return parts;
+  }
+  parts.declarations = trim(m.prefix().str() + "\n" + m.suffix().str());
+  const std::string list = m[1].str();
+  if (list.find('<') != std::string::npos)
+    diagnostics.error(platform.system.origin,
+                      "the platform's system line uses process priorities ('<'), which timed games do not "
+                      "support");
+  static const std::regex name(R"(\w+)");
+  for (auto it = std::sregex_iterator(list.begin(), list.end(), name); it != std::sregex_iterator(); ++it)
+    parts.processes.push_back(it->str());
+  return parts;
+}
+
+// Renames a template (and the references to it in `system`) if its name is taken.
+void rename_template(models::Template& t, std::string& system, const std::string& new_name) {
+  const std::regex reference("\\b" + t.name.text + "\\b");
+  system = std::regex_replace(system, reference, new_name);
+  t.name.text = new_name;
+  t.name.modified = true;
+}
+
+std::string fresh_name(const std::string& wanted, const std::set<std::string>& taken) {
+  for (int k = 2;; ++k) {
+    std::string candidate = wanted + "_" + std::to_string(k);
+    if (!taken.count(candidate)) return candidate;
+  }
+}
+
+void add_update(models::Text& update, const std::string& u) {
+  const std::string old = trim(update.text);
+  update.text = old.empty() ? u : old + ", " + u;
+  update.modified = true;
+}
+
+// Adds one platform model to the plant. `names` holds every template and
+// process name already used; `globals` the global names already declared.
+void add_platform(models::Network& plant, std::vector<TemplateOrigin>& origins,
+                  std::vector<std::string>& platform_globals, std::vector<std::string>& processes,
+                  std::string& system_declarations, std::set<std::string>& names,
+                  std::map<std::string, std::string>& globals, const std::string& file, bool with_program,
+                  models::Diagnostics& diagnostics) {
+  models::Diagnostics local;
+  models::Network platform = importers::read_uppaal_xml_file(file, local);
+  if (!local.has_errors()) {
+    // Each platform is a UPPAAL model of its own: check it alone first, so
+    // that its errors point into its own file.
+    lang::CheckedSystem alone = lang::check_network(platform, local);
+    if (!local.has_errors()) {
+      for (const auto& v : alone.variables)
+        if (v.process < 0 && !v.meta) {
+          const std::string name = base_name(v.name);
+          if (std::find(platform_globals.begin(), platform_globals.end(), name) == platform_globals.end())
+            platform_globals.push_back(name);
+        }
+      for (const std::string& g : global_names(alone)) {
+        auto [it, inserted] = globals.emplace(g, file);
+        if (!inserted)
+          local.error(models::SourceLocation{file, 0, 0, "/nta/declaration"},
+                      "the platform declares '" + g + "', which " +
+                          (it->second.empty() ? std::string("the program") : it->second) +
+                          " declares too (global names must be distinct across the inputs)");
+      }
+    }
+  }
+  SystemParts parts;
+  if (!local.has_errors()) parts = split_system(platform, file, local);
+  diagnostics.merge(local);
+  if (local.has_errors()) return;
+
+  // Template names: the later input gives way.
+  for (models::Template& t : platform.templates) {
+    if (!names.count(t.name.text)) continue;
+    const std::string renamed = fresh_name(t.name.text, names);
+    diagnostics.warning(
+        t.name.origin.file.empty() ? models::SourceLocation{file, 0, 0, "/nta/template"} : t.name.origin,
+        "template '" + t.name.text + "' of " + file + " is renamed '" + renamed +
+            "': the name is taken by an earlier input");
+    bool is_process = false;
+    for (auto& p : parts.processes)
+      if (p == t.name.text) {
+        p = renamed;
+        is_process = true;
+      }
+    (void)is_process;
+    rename_template(t, parts.declarations, renamed);
+  }
+  for (const auto& t : platform.templates) names.insert(t.name.text);
+  for (const auto& p : parts.processes) {
+    if (std::count(processes.begin(), processes.end(), p) > 0) {
+      diagnostics.error(models::SourceLocation{file, 0, 0, "/nta/system"},
+                        "process '" + p + "' of " + file + " has the name of a process of an earlier input");
+      continue;
+    }
+    processes.push_back(p);
+    names.insert(p);
+  }
+  if (with_program)
+    // program_action is the action of the last *program* step
+    // (docs/program-interface.md): a platform step is none.
+    for (auto& t : platform.templates)
+      for (auto& e : t.edges) add_update(e.assignment, "program_action = ACT_NONE");
+
+  if (!trim(platform.declarations.text).empty())
+    plant.declarations.text += "\n// ---- platform " + file + "\n" + platform.declarations.text + "\n";
+  if (!parts.declarations.empty())
+    system_declarations += "// ---- platform " + file + "\n" + parts.declarations + "\n";
+  for (auto& t : platform.templates) {
+    plant.templates.push_back(std::move(t));
+    origins.push_back(TemplateOrigin::platform);
+  }
+}
+
+// Identifier atoms of the constraints that are not fluents must be platform globals.
+void check_identifier_atoms(const std::vector<mtl2ta::Constraint>& constraints,
+                            const std::map<std::string, std::string>& globals, bool with_program,
+                            models::Diagnostics& diagnostics) {
+  for (const auto& c : constraints)
+    for (const auto& a : mtl2ta::atoms_of(*c.formula)) {
+      if (a.kind != mtl2ta::AtomKind::identifier) continue;
+      auto it = globals.find(a.name);
+      if (it == globals.end() || it->second.empty())
+        diagnostics.error(a.where, "'" + a.name + "' is neither " +
+                                       std::string(with_program ? "a fluent of the program nor " : "") +
+                                       "a global variable of a platform");
+    }
+}
+
+}  // namespace
+
+models::Network SynthesisGame::part(TemplateOrigin origin) const {
+  models::Network n;
+  n.format = network.format;
+  n.declarations = network.declarations;
+  std::string list;
+  for (std::size_t i = 0; i < network.templates.size(); ++i)
+    if (template_origins[i] == origin) {
+      n.templates.push_back(network.templates[i]);
+      list += (list.empty() ? "" : ", ") + network.templates[i].name.text;
+    }
+  n.system.text = list.empty() ? "" : "system " + list + ";\n";
+  return n;
+}
+
+std::unique_ptr<SynthesisGame> build_synthesis_game(const SynthesisInputs& inputs,
+                                                    models::Diagnostics& diagnostics) {
+  if (inputs.program_file.empty() && inputs.platform_files.empty())
+    throw models::InputError({}, "nothing to synthesise: give --program, --platform or both");
+  if (!inputs.program_file.empty() && !inputs.goal.empty())
+    throw models::InputError({},
+                             "--goal is for synthesis without a program; with --program the goal is "
+                             "that the program finishes (program_final)");
+  auto game = std::make_unique<SynthesisGame>();
+  game->inputs = inputs;
+  models::Diagnostics local;
+  const bool with_program = !inputs.program_file.empty();
+
+  // 1. The program automaton.
+  auto start = std::chrono::steady_clock::now();
+  models::Network& plant = game->network;
+  plant.format = models::FormatVersion::flat_1_6;
+  std::set<std::string> names;
+  std::map<std::string, std::string> globals;  // name -> platform file ("" for the program)
+  std::vector<std::string> processes;
+  std::string system_declarations;
+  if (with_program) {
+    game->program = golog::load_program_file(inputs.program_file, local);
+    golog::UnfoldOptions options;
+    options.max_locations = inputs.max_program_locations;
+    golog::PtaResult pta = golog::translate(*game->program, options, local);
+    local.throw_if_errors();
+    game->unfolding = std::move(pta.unfolding);
+    {
+      models::Diagnostics ignored;  // the PTA is correct by construction
+      lang::CheckedSystem alone = lang::check_network(pta.network, ignored);
+      for (const std::string& g : global_names(alone)) globals.emplace(g, "");
+    }
+    plant.declarations = pta.network.declarations;
+    for (auto& t : pta.network.templates) {
+      names.insert(t.name.text);
+      plant.templates.push_back(std::move(t));
+      game->template_origins.push_back(TemplateOrigin::program);
+    }
+    processes.push_back("Program");
+  }
+  game->unfold_seconds = seconds_since(start);
+
+  // 2. The platform models.
+  start = std::chrono::steady_clock::now();
+  for (const auto& file : inputs.platform_files)
+    add_platform(plant, game->template_origins, game->platform_globals, processes, system_declarations, names,
+                 globals, file, with_program, local);
+  local.throw_if_errors();
+
+  // 3. The constraints, ground over the program's domains.
+  if (!inputs.constraints_file.empty()) {
+    mtl2ta::Vocabulary vocabulary;
+    if (game->program) vocabulary = mtl_vocabulary(*game->program->theory);
+    auto parsed = mtl2ta::parse_constraint_file(inputs.constraints_file, local);
+    if (!local.has_errors()) game->constraints = mtl2ta::ground_all(parsed, vocabulary, local);
+    if (!local.has_errors()) check_identifier_atoms(game->constraints, globals, with_program, local);
+    if (!local.has_errors()) game->observers = mtl2ta::compile_observers(game->constraints, local);
+    local.throw_if_errors();
+  }
+
+  std::string system_line = "system ";
+  for (std::size_t i = 0; i < processes.size(); ++i) system_line += (i ? ", " : "") + processes[i];
+  plant.system.text = system_declarations + system_line + ";\n";
+  plant.system.modified = true;
+
+  // 4. Observers see every plant step (docs/observers.md).
+  const std::size_t before = plant.templates.size();
+  game->composition = mtl2ta::compose_observers(plant, game->observers, local);
+  local.throw_if_errors();
+  for (std::size_t i = before; i < plant.templates.size(); ++i)
+    game->template_origins.push_back(TemplateOrigin::observer);
+
+  // 5. The objective.
+  if (with_program)
+    game->query = mtl2ta::synthesis_query(game->observers, "program_final");
+  else if (!inputs.goal.empty())
+    game->query = mtl2ta::synthesis_query(game->observers, "(" + inputs.goal + ")");
+  else
+    game->query = "control: A[] !(" + game->observers.error_predicate() + ")";
+  models::Query q;
+  q.formula.text = game->query;
+  q.formula.origin = models::SourceLocation{inputs.goal.empty() ? "<objective>" : "--goal", 0, 0, {}};
+  q.comment.text = with_program ? "gotiga synth: no constraint is violated until the program has finished "
+                                  "and no observer has an obligation pending"
+                   : inputs.goal.empty() ? "gotiga synth: no constraint is ever violated"
+                                         : "gotiga synth: no constraint is violated until the goal holds";
+  plant.queries = {q};
+  plant.had_queries_element = true;
+  plant.source_file = "<synthesis game>";
+  game->compose_seconds = seconds_since(start);
+
+  // 6. Type-check the whole game.
+  game->system = lang::check_network(plant, local);
+  if (!local.has_errors()) {
+    auto queries = lang::check_queries(game->system, plant.queries, local);
+    if (!local.has_errors()) game->objective = std::move(queries.at(0));
+  }
+  local.throw_if_errors();
+  diagnostics.merge(local);
+  return game;
+}
+
+}  // namespace gotiga::cli

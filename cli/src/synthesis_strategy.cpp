@@ -1,0 +1,132 @@
+#include "gotiga/cli/synthesis_strategy.hpp"
+
+#include <set>
+
+namespace gotiga::cli {
+
+namespace lang = models::language;
+namespace game = solver::game;
+
+namespace {
+
+// "{RAt(m1), At(o1,m2)} <remainder>" -> "{RAt(m1), At(o1,m2)}".
+std::string fluents_of(const std::string& configuration) {
+  if (configuration.empty() || configuration[0] != '{') return "";
+  const auto close = configuration.find('}');
+  return close == std::string::npos ? "" : configuration.substr(0, close + 1);
+}
+
+// What a process's edge does, in the user's words: its comment (the PTA puts
+// the program step there, "s_goto(m1,m2)"; platform authors usually name the
+// action there too), else source->target.
+std::string move_name(const lang::CheckedSystem& system, const solver::EdgeInstance& e) {
+  const lang::Process& p = system.processes[static_cast<std::size_t>(e.process)];
+  const lang::CheckedEdge& edge = p.edges[e.edge];
+  std::string comment = edge.document ? edge.document->comments.text : "";
+  while (!comment.empty() && (comment.back() == '\n' || comment.back() == ' ')) comment.pop_back();
+  const std::string route = p.locations[static_cast<std::size_t>(edge.source)].name + "->" +
+                            p.locations[static_cast<std::size_t>(edge.target)].name;
+  if (!comment.empty() && comment.find('\n') == std::string::npos) return p.name + ": " + comment;
+  return p.name + ": " + route;
+}
+
+bool is_observer(const SynthesisGame& g, const lang::Process& p) {
+  return p.template_index >= 0 &&
+         g.template_origins[static_cast<std::size_t>(p.template_index)] == TemplateOrigin::observer;
+}
+
+std::string state_line(solver::ZoneGraph& graph, const SynthesisGame& g, solver::DiscreteId d) {
+  const lang::CheckedSystem& system = g.system;
+  const auto locations = graph.store().locations(d);
+  const auto values = graph.store().variables(d);
+  std::string line;
+  for (std::size_t i = 0; i < system.processes.size(); ++i) {
+    const lang::Process& p = system.processes[i];
+    if (is_observer(g, p)) continue;
+    const lang::CheckedLocation& l = p.locations[static_cast<std::size_t>(locations[i])];
+    std::string part = p.name + " " + l.name;
+    if (p.template_index >= 0 &&
+        g.template_origins[static_cast<std::size_t>(p.template_index)] == TemplateOrigin::program &&
+        l.document) {
+      const std::string fluents = fluents_of(l.document->comment);
+      if (!fluents.empty()) part += " " + fluents;
+      if (l.document->comment.find("(final)") != std::string::npos) part += " (final)";
+    }
+    line += (line.empty() ? "" : " | ") + part;
+  }
+  const std::set<std::string> shown(g.platform_globals.begin(), g.platform_globals.end());
+  std::string vars;
+  for (std::size_t v = 0; v < system.variables.size(); ++v) {
+    const lang::Variable& var = system.variables[v];
+    if (var.process >= 0 || !shown.count(var.name.substr(0, var.name.find('[')))) continue;
+    vars += (vars.empty() ? "" : ", ") + var.name + "=" +
+            (var.is_bool ? (values[v] ? "true" : "false") : std::to_string(values[v]));
+  }
+  if (!vars.empty()) line += " | " + vars;
+  std::string obs;
+  for (std::size_t i = 0; i < system.processes.size(); ++i) {
+    const lang::Process& p = system.processes[i];
+    if (!is_observer(g, p)) continue;
+    const std::string& l = p.locations[static_cast<std::size_t>(locations[i])].name;
+    if (l != "idle") obs += (obs.empty() ? "" : ", ") + p.name + " " + l;
+  }
+  if (!obs.empty()) line += " | " + obs;
+  return line;
+}
+
+}  // namespace
+
+game::Strategy plant_states_only(solver::ZoneGraph& graph, const SynthesisGame& g,
+                                 const game::Strategy& strategy, std::size_t& omitted) {
+  omitted = 0;
+  if (g.observers.observers.empty()) return strategy;
+  models::Diagnostics ignored;
+  models::Text text{"obs_turn != 0", std::nullopt, {}, false};
+  // Compiling a predicate only adds to the system's expression pool.
+  auto& system = const_cast<lang::CheckedSystem&>(g.system);
+  const lang::Constraint bookkeeping = lang::compile_predicate(system, text, ignored);
+  game::Strategy out = strategy;
+  out.states.clear();
+  for (const auto& s : strategy.states) {
+    if (graph.holds_discretely(bookkeeping, s.discrete))
+      ++omitted;
+    else
+      out.states.push_back(s);
+  }
+  return out;
+}
+
+ReadableStrategy synthesis_strategy_text(solver::ZoneGraph& graph, const SynthesisGame& g,
+                                         const game::Strategy& strategy) {
+  ReadableStrategy r;
+  const game::Strategy shown = plant_states_only(graph, g, strategy, r.omitted);
+  const bool controller = strategy.player == game::Strategy::Player::controller;
+  for (const auto& s : shown.states) {
+    ++r.states;
+    r.text += "State " + std::to_string(r.states) + ": " + state_line(graph, g, s.discrete) + "\n";
+    const auto& transitions = graph.transitions(s.discrete);
+    for (const auto& rule : s.rules) {
+      const std::string zone = game::federation_text(graph, rule.zone);
+      if (!rule.transition) {
+        r.text += "  wait      while " + zone + "\n";
+        continue;
+      }
+      const solver::Transition& t = transitions[*rule.transition];
+      std::string moves;
+      for (const auto& e : t.edges) {
+        const auto& p = g.system.processes[static_cast<std::size_t>(e.process)];
+        if (is_observer(g, p)) continue;
+        moves += (moves.empty() ? "" : " + ") + move_name(g.system, e);
+      }
+      const char* verb = controller && !t.controllable ? "  (forced) "
+                         : controller                  ? "  do        "
+                                                       : "  env does  ";
+      r.text += verb + moves + "  when " + zone + "\n";
+    }
+  }
+  if (r.states == 0)
+    r.text = controller ? "(no decision is needed)\n" : "(the initial state is already lost)\n";
+  return r;
+}
+
+}  // namespace gotiga::cli
