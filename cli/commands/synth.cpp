@@ -229,7 +229,9 @@ int run_synth(const po::variables_map& vm) {
       std::cout << "\n"
                 << (result.winning ? "Strategy for the controller"
                                    : "Counter-strategy of the environment (how it defeats every controller)")
-                << (omitted ? " (" + std::to_string(omitted) + " zero-time observer states left out)" : "")
+                << (omitted ? " (" + std::to_string(omitted) +
+                                  " observer bookkeeping or already-lost states left out)"
+                            : "")
                 << ":\n";
     }
     std::cout << strategy_output;

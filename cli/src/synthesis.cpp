@@ -107,7 +107,8 @@ void add_update(models::Text& update, const std::string& u) {
 // Adds one platform model to the plant. `names` holds every template and
 // process name already used; `globals` the global names already declared.
 void add_platform(models::Network& plant, std::vector<TemplateOrigin>& origins,
-                  std::vector<std::string>& platform_globals, std::vector<std::string>& processes,
+                  std::vector<std::string>& platform_globals, std::vector<models::Template>& input_templates,
+                  std::vector<TemplateOrigin>& input_origins, std::vector<std::string>& processes,
                   std::string& system_declarations, std::set<std::string>& names,
                   std::map<std::string, std::string>& globals, const std::string& file, bool with_program,
                   models::Diagnostics& diagnostics) {
@@ -166,6 +167,10 @@ void add_platform(models::Network& plant, std::vector<TemplateOrigin>& origins,
     processes.push_back(p);
     names.insert(p);
   }
+  for (const auto& t : platform.templates) {
+    input_templates.push_back(t);
+    input_origins.push_back(TemplateOrigin::platform);
+  }
   if (with_program)
     // program_action is the action of the last *program* step
     // (docs/program-interface.md): a platform step is none.
@@ -204,11 +209,16 @@ models::Network SynthesisGame::part(TemplateOrigin origin) const {
   n.format = network.format;
   n.declarations = network.declarations;
   std::string list;
-  for (std::size_t i = 0; i < network.templates.size(); ++i)
-    if (template_origins[i] == origin) {
-      n.templates.push_back(network.templates[i]);
-      list += (list.empty() ? "" : ", ") + network.templates[i].name.text;
-    }
+  auto add = [&](const models::Template& t) {
+    n.templates.push_back(t);
+    list += (list.empty() ? "" : ", ") + t.name.text;
+  };
+  if (origin == TemplateOrigin::observer) {
+    for (const auto& o : observers.observers) add(o.automaton);
+  } else {
+    for (std::size_t i = 0; i < input_templates.size(); ++i)
+      if (input_origins[i] == origin) add(input_templates[i]);
+  }
   n.system.text = list.empty() ? "" : "system " + list + ";\n";
   return n;
 }
@@ -249,6 +259,8 @@ std::unique_ptr<SynthesisGame> build_synthesis_game(const SynthesisInputs& input
     plant.declarations = pta.network.declarations;
     for (auto& t : pta.network.templates) {
       names.insert(t.name.text);
+      game->input_templates.push_back(t);
+      game->input_origins.push_back(TemplateOrigin::program);
       plant.templates.push_back(std::move(t));
       game->template_origins.push_back(TemplateOrigin::program);
     }
@@ -259,8 +271,9 @@ std::unique_ptr<SynthesisGame> build_synthesis_game(const SynthesisInputs& input
   // 2. The platform models.
   start = std::chrono::steady_clock::now();
   for (const auto& file : inputs.platform_files)
-    add_platform(plant, game->template_origins, game->platform_globals, processes, system_declarations, names,
-                 globals, file, with_program, local);
+    add_platform(plant, game->template_origins, game->platform_globals, game->input_templates,
+                 game->input_origins, processes, system_declarations, names, globals, file, with_program,
+                 local);
   local.throw_if_errors();
 
   // 3. The constraints, ground over the program's domains.

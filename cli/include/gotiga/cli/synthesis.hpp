@@ -44,6 +44,10 @@ struct SynthesisGame {
   models::Network network;
   std::vector<TemplateOrigin> template_origins;  // parallel to network.templates
   std::vector<std::string> platform_globals;     // global variables the platforms declare
+  // The program's and platforms' templates as they were before the
+  // composition instrumented them (what `part` draws), with their origins.
+  std::vector<models::Template> input_templates;
+  std::vector<TemplateOrigin> input_origins;
   std::string query;
   // Type-checked; points into `network`, so a SynthesisGame never moves.
   models::language::CheckedSystem system;
@@ -54,7 +58,7 @@ struct SynthesisGame {
   SynthesisGame(const SynthesisGame&) = delete;
   SynthesisGame& operator=(const SynthesisGame&) = delete;
 
-  // The program, the platform or the observers alone, for pictures.
+  // The program, the platform or the observers alone, as given, for pictures.
   [[nodiscard]] models::Network part(TemplateOrigin origin) const;
 };
 

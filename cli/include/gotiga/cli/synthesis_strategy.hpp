@@ -3,7 +3,8 @@
 // program configuration (its location and what holds), the platform's
 // locations and booleans, then "wait while ..." and "do s_goto(m1,m2) when
 // ...", with moves named by their program action or platform edge. The
-// observers' zero-time bookkeeping states are left out.
+// observers' zero-time bookkeeping states and the states where a constraint
+// is already violated (lost whatever happens next) are left out.
 
 #include <string>
 
@@ -15,13 +16,13 @@ namespace gotiga::cli {
 struct ReadableStrategy {
   std::string text;
   std::size_t states = 0;   // plant states shown
-  std::size_t omitted = 0;  // observer bookkeeping states left out
+  std::size_t omitted = 0;  // bookkeeping and already-lost states left out
 };
 
 ReadableStrategy synthesis_strategy_text(solver::ZoneGraph& graph, const SynthesisGame& game,
                                          const solver::game::Strategy& strategy);
 
-// The strategy without the observer bookkeeping states (for JSON and dot).
+// The strategy without those states (for JSON and dot).
 solver::game::Strategy plant_states_only(solver::ZoneGraph& graph, const SynthesisGame& game,
                                          const solver::game::Strategy& strategy, std::size_t& omitted);
 
