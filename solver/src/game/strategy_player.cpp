@@ -1,0 +1,507 @@
+#include "gotiga/solver/game/strategy_player.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <optional>
+#include <set>
+#include <stdexcept>
+
+namespace gotiga::solver::game {
+
+using zones::DBM;
+using zones::Federation;
+
+Rational Rational::of(std::int64_t num, std::int64_t den) {
+  if (den == 0) throw std::invalid_argument("Rational with denominator 0");
+  if (den < 0) {
+    num = -num;
+    den = -den;
+  }
+  const std::int64_t g = std::gcd(num, den);
+  return g > 1 ? Rational{num / g, den / g} : Rational{num, den};
+}
+
+std::string Rational::to_string() const {
+  return den == 1 ? std::to_string(num) : std::to_string(num) + "/" + std::to_string(den);
+}
+
+namespace {
+
+// x_i - x_j ≺ c for the valuation, exactly: n_i - n_j ≺ c·D.
+bool satisfies(const ClockValuation& v, std::uint32_t i, std::uint32_t j, zones::Bound bound) {
+  if (bound.is_infinite()) return true;
+  const std::int64_t lhs = v.numerators[i] - v.numerators[j];
+  const std::int64_t rhs = std::int64_t{bound.constant()} * v.denominator;
+  return bound.is_strict() ? lhs < rhs : lhs <= rhs;
+}
+
+}  // namespace
+
+bool contains(const DBM& zone, const ClockValuation& valuation) {
+  if (zone.is_empty()) return false;
+  const std::uint32_t n = zone.dimension();
+  for (std::uint32_t i = 0; i < n; ++i)
+    for (std::uint32_t j = 0; j < n; ++j)
+      if (i != j && !satisfies(valuation, i, j, zone.at(i, j))) return false;
+  return true;
+}
+
+bool contains(const Federation& federation, const ClockValuation& valuation) {
+  for (const DBM& zone : federation)
+    if (contains(zone, valuation)) return true;
+  return false;
+}
+
+const char* run_outcome_name(RunOutcome outcome) {
+  switch (outcome) {
+    case RunOutcome::goal_reached:
+      return "goal reached";
+    case RunOutcome::safe:
+      return "safe";
+    case RunOutcome::safe_deadlock:
+      return "safe deadlock";
+    case RunOutcome::max_steps:
+      return "goal not reached within the step limit";
+    case RunOutcome::deadlock:
+      return "deadlock before the goal";
+    case RunOutcome::left_strategy:
+      return "left the strategy (no rule)";
+    case RunOutcome::invalid_move:
+      return "strategy move not enabled";
+    case RunOutcome::objective_violated:
+      return "objective violated";
+  }
+  return "?";
+}
+
+bool is_failure(RunOutcome outcome) {
+  return outcome != RunOutcome::goal_reached && outcome != RunOutcome::safe &&
+         outcome != RunOutcome::safe_deadlock;
+}
+
+namespace {
+
+// The delays d >= 0 with v + d in a zone: an interval lo ≺ d ≺ hi, in units
+// of 1/D (the valuation's denominator).
+struct DelayInterval {
+  std::int64_t lo = 0;
+  bool lo_closed = true;
+  std::int64_t hi = 0;
+  bool hi_closed = false;
+  bool hi_infinite = true;
+
+  [[nodiscard]] bool empty() const {
+    return !hi_infinite && (lo > hi || (lo == hi && !(lo_closed && hi_closed)));
+  }
+  [[nodiscard]] bool contains(std::int64_t d) const {
+    if (d < lo || (d == lo && !lo_closed)) return false;
+    if (hi_infinite) return true;
+    return d < hi || (d == hi && hi_closed);
+  }
+  void tighten_hi(std::int64_t h, bool closed) {
+    if (hi_infinite || h < hi || (h == hi && !closed)) {
+      hi = h;
+      hi_closed = closed;
+      hi_infinite = false;
+    }
+  }
+  void tighten_lo(std::int64_t l, bool closed) {
+    if (l > lo || (l == lo && !closed)) {
+      lo = l;
+      lo_closed = closed;
+    }
+  }
+};
+
+// Along a delay only the bounds against the reference clock move; the
+// diagonal ones must hold already.
+std::optional<DelayInterval> delay_interval(const DBM& zone, const ClockValuation& v) {
+  if (zone.is_empty()) return std::nullopt;
+  DelayInterval r;
+  const std::uint32_t n = zone.dimension();
+  const std::int64_t D = v.denominator;
+  for (std::uint32_t i = 1; i < n; ++i) {
+    for (std::uint32_t j = 1; j < n; ++j)
+      if (i != j && !satisfies(v, i, j, zone.at(i, j))) return std::nullopt;
+    const zones::Bound upper = zone.at(i, 0);  // x_i ≺ c
+    if (!upper.is_infinite())
+      r.tighten_hi(std::int64_t{upper.constant()} * D - v.numerators[i], upper.is_weak());
+    const zones::Bound lower = zone.at(0, i);  // -x_i ≺ c, i.e. x_i ≻ -c
+    if (!lower.is_infinite())
+      r.tighten_lo(-std::int64_t{lower.constant()} * D - v.numerators[i], lower.is_weak());
+  }
+  if (r.empty()) return std::nullopt;
+  return r;
+}
+
+// The connected part, containing d = 0, of the union of the intervals.
+std::optional<DelayInterval> component_from_zero(const std::vector<DelayInterval>& parts) {
+  std::optional<DelayInterval> current;
+  for (const auto& p : parts)
+    if (p.contains(0) && (!current || p.hi_infinite || (!current->hi_infinite && p.hi > current->hi))) {
+      current = p;
+      current->lo = 0;
+      current->lo_closed = true;
+    }
+  if (!current) return std::nullopt;
+  for (bool changed = true; changed && !current->hi_infinite;) {
+    changed = false;
+    for (const auto& p : parts) {
+      if (current->hi_infinite) break;
+      const bool touches = p.lo < current->hi || (p.lo == current->hi && (p.lo_closed || current->hi_closed));
+      const bool extends =
+          p.hi_infinite || p.hi > current->hi || (p.hi == current->hi && p.hi_closed && !current->hi_closed);
+      if (touches && extends) {
+        current->hi = p.hi;
+        current->hi_closed = p.hi_closed;
+        current->hi_infinite = p.hi_infinite;
+        changed = true;
+      }
+    }
+  }
+  return current;
+}
+
+std::optional<DelayInterval> component_from_zero(const Federation& federation, const ClockValuation& v) {
+  std::vector<DelayInterval> parts;
+  for (const DBM& zone : federation)
+    if (auto i = delay_interval(zone, v)) parts.push_back(*i);
+  return component_from_zero(parts);
+}
+
+ClockValuation doubled(const ClockValuation& v) {
+  ClockValuation w = v;
+  w.denominator *= 2;
+  for (auto& n : w.numerators) n *= 2;
+  return w;
+}
+
+// Finer than this the player stops refining (it then skips the open
+// intervals that are shorter than 1/D): 64-bit products stay far from overflow.
+constexpr std::int64_t max_denominator = std::int64_t{1} << 24;
+
+class Random {
+ public:
+  explicit Random(std::mt19937_64& engine) : engine_(engine) {}
+  // Deterministic across standard libraries (no distribution objects).
+  std::size_t below(std::size_t n) { return static_cast<std::size_t>(engine_() % n); }
+  bool chance(double p) { return static_cast<double>(engine_() % 1'000'000) < p * 1'000'000.0; }
+
+ private:
+  std::mt19937_64& engine_;
+};
+
+}  // namespace
+
+struct StrategyPlayer::StateCache {
+  Federation goal;
+  Federation allowed;                              // p or q: where the run may be (universal without p)
+  std::vector<std::optional<Federation>> enabled;  // per transition, computed on first use
+  bool delay_allowed = true;
+
+  explicit StateCache(std::uint32_t dimension) : goal(dimension), allowed(dimension) {}
+};
+
+StrategyPlayer::StrategyPlayer(ZoneGraph& graph, const Objective& objective, const Strategy& strategy)
+    : graph_(graph), objective_(objective), strategy_(strategy) {
+  if (strategy.player != Strategy::Player::controller)
+    throw std::invalid_argument("the strategy player plays controller strategies only (the game is lost)");
+  for (const auto& s : strategy.states) rules_[s.discrete] = &s;
+  std::int32_t largest = 0;
+  for (auto b : graph.lower_bounds()) largest = std::max(largest, b);
+  for (auto b : graph.upper_bounds()) largest = std::max(largest, b);
+  horizon_ = largest + 2;
+}
+
+StrategyPlayer::~StrategyPlayer() = default;
+
+StrategyPlayer::StateCache& StrategyPlayer::cache(DiscreteId state) {
+  auto& slot = caches_[state];
+  if (!slot) {
+    const auto dimension = graph_.dimension();
+    slot = std::make_unique<StateCache>(dimension);
+    if (objective_.goal) slot->goal = graph_.evaluate(*objective_.goal, state);
+    slot->allowed =
+        objective_.stay ? graph_.evaluate(*objective_.stay, state) : Federation::universal(dimension);
+    slot->allowed.add(slot->goal);
+    slot->enabled.resize(graph_.transitions(state).size());
+    slot->delay_allowed = graph_.delay_allowed(state);
+  }
+  return *slot;
+}
+
+namespace {
+
+// The instants d (in units of 1/D) in (from, to] at which some clock reaches
+// an integer: the only instants where a zone with integer bounds can be
+// entered or left along the delay.
+std::vector<std::int64_t> integer_crossings(const ClockValuation& v, std::int64_t from, std::int64_t to) {
+  const std::int64_t D = v.denominator;
+  std::set<std::int64_t> offsets;  // in [0, D)
+  for (std::size_t i = 1; i < v.numerators.size(); ++i) offsets.insert((D - v.numerators[i] % D) % D);
+  if (offsets.empty()) offsets.insert(0);
+  std::vector<std::int64_t> out;
+  for (std::int64_t base = (from / D) * D; base <= to; base += D)
+    for (std::int64_t f : offsets) {
+      const std::int64_t e = base + f;
+      if (e > from && e <= to) out.push_back(e);
+    }
+  return out;
+}
+
+// A point strictly inside (a, b), in units of 1/(2D): on the 1/D grid if possible.
+std::optional<std::int64_t> inside(std::int64_t a, std::int64_t b, std::int64_t D) {
+  if (b - a >= 2) return 2 * (a + (b - a) / 2);
+  if (b - a == 1 && 2 * D <= max_denominator) return a + b;
+  return std::nullopt;
+}
+
+}  // namespace
+
+PlayedRun StrategyPlayer::play(std::mt19937_64& engine, const PlayOptions& options) {
+  Random random(engine);
+  PlayedRun run;
+  const auto dimension = graph_.dimension();
+  DiscreteId state = graph_.initial_discrete();
+  ClockValuation v;
+  v.numerators.assign(dimension, 0);
+  std::int64_t now = 0, since_step = 0;  // in units of 1/D
+  run.initial = state;
+  run.initial_valuation = v;
+  const std::size_t max_iterations = options.max_steps * 8 + 64;
+
+  auto finish = [&](RunOutcome outcome, std::string message) {
+    run.outcome = outcome;
+    run.message = std::move(message);
+    run.final_state = state;
+    run.final_valuation = v;
+    run.end_time = Rational::of(now, v.denominator);
+  };
+  auto where = [&]() {
+    return graph_.describe_discrete(state) + " at time " + Rational::of(now, v.denominator).to_string() +
+           " with " + describe_valuation(v);
+  };
+  auto take = [&](std::uint32_t index, bool by_controller, bool preempted) {
+    const Transition& t = graph_.transitions(state)[index];
+    PlayedStep step;
+    step.delay = Rational::of(since_step, v.denominator);
+    step.time = Rational::of(now, v.denominator);
+    step.source = state;
+    step.transition = index;
+    step.by_controller = by_controller;
+    step.preempted = preempted;
+    for (const auto& r : t.resets)
+      v.numerators[static_cast<std::size_t>(r.clock)] = std::int64_t{r.value} * v.denominator;
+    state = t.target;
+    step.target = state;
+    step.valuation = v;
+    since_step = 0;
+    run.steps.push_back(std::move(step));
+  };
+  auto enabled_at = [&](StateCache& c, std::uint32_t index) {
+    auto& e = c.enabled[index];
+    if (!e) e = graph_.enabled(graph_.transitions(state)[index]);
+    return contains(*e, v);
+  };
+
+  for (std::size_t iteration = 0;; ++iteration) {
+    StateCache& c = cache(state);
+    if (contains(c.goal, v)) {
+      finish(RunOutcome::goal_reached, "the goal holds in " + where());
+      break;
+    }
+    if (!contains(c.allowed, v)) {
+      finish(RunOutcome::objective_violated,
+             std::string(objective_.kind == ObjectiveKind::safety ? "the safety predicate"
+                                                                  : "the stay predicate") +
+                 " fails in " + where());
+      break;
+    }
+    const bool reach = objective_.kind == ObjectiveKind::reachability;
+    if (run.steps.size() >= options.max_steps || iteration >= max_iterations) {
+      finish(reach ? RunOutcome::max_steps : RunOutcome::safe,
+             std::to_string(run.steps.size()) + " steps played; the run stops in " + where());
+      break;
+    }
+
+    // What the strategy allows here.
+    const auto rules_it = rules_.find(state);
+    const StateStrategy* rules = rules_it == rules_.end() ? nullptr : rules_it->second;
+    const auto& transitions = graph_.transitions(state);
+    std::vector<std::uint32_t> moves;     // controllable transitions the strategy takes here
+    std::vector<std::size_t> wait_rules;  // rules that wait (or rely on a forced environment move)
+    bool covered = false;
+    if (rules)
+      for (std::size_t k = 0; k < rules->rules.size(); ++k) {
+        const StrategyRule& rule = rules->rules[k];
+        if (!contains(rule.zone, v)) continue;
+        covered = true;
+        if (rule.transition && transitions[*rule.transition].controllable)
+          moves.push_back(*rule.transition);
+        else
+          wait_rules.push_back(k);
+      }
+    if (!covered) {
+      finish(RunOutcome::left_strategy, "the strategy has no rule for " + where());
+      break;
+    }
+    std::vector<std::uint32_t> environment;  // uncontrollable transitions enabled now
+    for (std::uint32_t k = 0; k < transitions.size(); ++k)
+      if (!transitions[k].controllable && enabled_at(c, k)) environment.push_back(k);
+
+    // The delays the environment may choose while the controller waits.
+    std::vector<std::int64_t> ends, others;  // in units of 1/(2D)
+    const bool may_wait = !wait_rules.empty();
+    if (may_wait && c.delay_allowed) {
+      // The controller keeps waiting as long as the point stays in a waiting
+      // rule (not only the current one: the delay may pass into another).
+      std::vector<DelayInterval> parts;
+      for (const auto& rule : rules->rules)
+        if (!rule.transition || !transitions[*rule.transition].controllable)
+          for (const DBM& zone : rule.zone)
+            if (auto i = delay_interval(zone, v)) parts.push_back(*i);
+      std::optional<DelayInterval> wait = component_from_zero(parts);
+      std::optional<DelayInterval> invariant = delay_interval(graph_.invariant(state), v);
+      if (wait && invariant) {
+        DelayInterval a = *wait;
+        if (!invariant->hi_infinite) a.tighten_hi(invariant->hi, invariant->hi_closed);
+        const std::int64_t D = v.denominator;
+        const std::int64_t window = 8 * D;
+        const std::int64_t limit = a.hi_infinite ? std::int64_t{horizon_} * D : a.hi;
+        std::vector<std::int64_t> crossings = integer_crossings(v, 0, std::min(limit, window));
+        if (limit > window) {
+          auto tail = integer_crossings(v, std::max(window, limit - window), limit);
+          crossings.insert(crossings.end(), tail.begin(), tail.end());
+        }
+        // Where the wait ends the controller acts. A layered (reachability)
+        // strategy must have a rule there, so a missing one is a hole the
+        // run falls into; a permissive (safety) strategy waits only while in
+        // its region, so it moves before the region ends instead.
+        auto acts_at = [&](std::int64_t fine_delay) {
+          if (!strategy_.permissive) return true;
+          ClockValuation after = doubled(v);
+          for (std::size_t i = 1; i < after.numerators.size(); ++i) after.numerators[i] += fine_delay;
+          if (contains(c.goal, after)) return true;
+          for (const auto& rule : rules->rules)
+            if (contains(rule.zone, after)) return true;
+          return false;
+        };
+        std::int64_t previous = 0;
+        for (std::int64_t e : crossings) {
+          if (auto p = inside(previous, e, D)) others.push_back(*p);
+          if (e < limit) others.push_back(2 * e);
+          previous = e;
+        }
+        if (a.hi_infinite) {
+          ends.push_back(2 * limit);
+        } else if (a.hi > 0 || a.hi_closed) {
+          if (a.hi > 0 && (a.hi_closed || (invariant->contains(a.hi) && acts_at(2 * a.hi))))
+            ends.push_back(2 * a.hi);
+          if (a.hi_closed) {
+            // The controller waits up to hi inclusive and acts right after:
+            // a point inside the open interval that follows.
+            auto next = integer_crossings(v, a.hi, a.hi + D);
+            const auto fine_invariant = delay_interval(graph_.invariant(state), doubled(v));
+            if (!next.empty())
+              if (auto p = inside(a.hi, next.front(), D);
+                  p && fine_invariant && fine_invariant->contains(*p) && acts_at(*p))
+                ends.push_back(*p);
+          }
+        }
+      }
+    }
+    const bool can_delay = !ends.empty() || !others.empty();
+
+    // The environment's choice.
+    if (!moves.empty() && (!may_wait || !can_delay || random.chance(0.5))) {
+      const std::uint32_t t = moves[random.below(moves.size())];
+      if (!enabled_at(c, t)) {
+        finish(RunOutcome::invalid_move, "the strategy takes " + transition_text(graph_, transitions[t]) +
+                                             ", which is not enabled in " + where());
+        break;
+      }
+      if (!environment.empty() && random.chance(options.environment_move))
+        take(environment[random.below(environment.size())], false, true);
+      else
+        take(t, true, false);
+      continue;
+    }
+    if (!can_delay) {
+      if (environment.empty()) {
+        finish(reach ? RunOutcome::deadlock : RunOutcome::safe_deadlock,
+               "time cannot pass, the strategy does not move and the environment cannot move in " + where());
+        break;
+      }
+      take(environment[random.below(environment.size())], false, false);  // forced
+      continue;
+    }
+    if (!environment.empty() && random.chance(options.environment_move)) {
+      take(environment[random.below(environment.size())], false, false);
+      continue;
+    }
+    const std::int64_t delay = (!ends.empty() && (others.empty() || random.chance(options.delay_to_end)))
+                                   ? ends[random.below(ends.size())]
+                                   : others[random.below(others.size())];
+    // The whole delay path must stay where the objective allows.
+    const ClockValuation fine = doubled(v);
+    const auto path = component_from_zero(c.allowed, fine);
+    v = fine;
+    now *= 2;
+    since_step *= 2;
+    if (!path || !path->contains(delay)) {
+      finish(RunOutcome::objective_violated, "waiting from " + where() + " for " +
+                                                 Rational::of(delay, v.denominator).to_string() +
+                                                 " leaves the states the objective allows");
+      break;
+    }
+    for (std::size_t i = 1; i < v.numerators.size(); ++i) v.numerators[i] += delay;
+    now += delay;
+    since_step += delay;
+    // Back to the coarsest denominator that represents everything.
+    while (v.denominator > 1 && now % 2 == 0 && since_step % 2 == 0 &&
+           std::all_of(v.numerators.begin(), v.numerators.end(), [](std::int64_t n) { return n % 2 == 0; })) {
+      v.denominator /= 2;
+      now /= 2;
+      since_step /= 2;
+      for (auto& n : v.numerators) n /= 2;
+    }
+  }
+  return run;
+}
+
+std::string StrategyPlayer::describe_valuation(const ClockValuation& valuation) const {
+  const auto names = graph_.clock_names();
+  std::string s;
+  for (std::size_t k = 1; k < valuation.numerators.size(); ++k) {
+    if (!s.empty()) s += ' ';
+    if (k < names.size()) {
+      s += names[k];
+    } else {
+      s += 'x';
+      s += std::to_string(k);
+    }
+    s += '=';
+    s += valuation.clock(k).to_string();
+  }
+  return s.empty() ? "no clocks" : s;
+}
+
+std::string StrategyPlayer::describe(const PlayedRun& run) const {
+  std::string s = "start " + graph_.describe_discrete(run.initial) + " " +
+                  describe_valuation(run.initial_valuation) + "\n";
+  for (std::size_t k = 0; k < run.steps.size(); ++k) {
+    const PlayedStep& step = run.steps[k];
+    const Transition& t = graph_.transitions(step.source)[step.transition];
+    s += std::to_string(k + 1) + ". t=" + step.time.to_string() + " (after " + step.delay.to_string() + ") " +
+         (step.by_controller ? "controller"
+          : step.preempted   ? "environment (preempting)"
+                             : "environment") +
+         ": " + transition_text(graph_, t) + "\n   -> " + graph_.describe_discrete(step.target) + " " +
+         describe_valuation(step.valuation) + "\n";
+  }
+  s += "end at t=" + run.end_time.to_string() + ": " + run_outcome_name(run.outcome) + ": " + run.message +
+       "\n";
+  return s;
+}
+
+}  // namespace gotiga::solver::game
