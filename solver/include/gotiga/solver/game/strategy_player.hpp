@@ -103,7 +103,7 @@ struct PlayOptions {
   double environment_move = 0.3;
   // Probability that a delay goes all the way to where the controller acts
   // (or the invariant ends) rather than to a random earlier instant.
-  double delay_to_end = 0.4;
+  double delay_to_end = 0.25;
 };
 
 class StrategyPlayer {

@@ -1,0 +1,305 @@
+// `gotiga simulate`: solves a game, then plays the controller's strategy
+// against a random environment (random delays within invariants, random
+// uncontrollable moves, ties to the environment) on exact rational clocks and
+// checks every run: the objective; for synthesis games also every MTL
+// constraint on the run's timed word (reference evaluator) and the program
+// actions against the Golog interpreter (docs/simulation.md).
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <iostream>
+#include <map>
+#include <random>
+
+#include "gotiga/cli/command.hpp"
+#include "gotiga/cli/model_input.hpp"
+#include "gotiga/cli/simulation_support.hpp"
+#include "gotiga/cli/synthesis.hpp"
+#include "gotiga/solver/game/game_solver.hpp"
+#include "gotiga/solver/game/strategy.hpp"
+#include "gotiga/solver/game/strategy_player.hpp"
+
+namespace gotiga::cli {
+namespace {
+
+namespace lang = models::language;
+namespace game = solver::game;
+
+bool is_control(lang::QueryKind kind) {
+  return kind == lang::QueryKind::control_reach || kind == lang::QueryKind::control_safety ||
+         kind == lang::QueryKind::control_until || kind == lang::QueryKind::control_weak_until;
+}
+
+struct Summary {
+  std::size_t runs = 0, steps = 0, positions = 0, failed_runs = 0;
+  std::size_t goal = 0, safe = 0;
+  std::map<std::string, std::size_t> objective_failures;  // by outcome
+  std::map<std::string, std::size_t> constraint_violations;
+  std::size_t not_a_trace = 0, fluent_mismatch = 0;
+  std::size_t pending_at_end = 0;  // safety runs: obligations open when the run stops (not violations)
+  std::optional<std::size_t> first_failure;
+  std::string first_failure_text, first_failure_reason;
+};
+
+int simulate(const po::variables_map& vm) {
+  const long runs = vm["runs"].as<long>();
+  if (runs <= 0) throw models::InputError({}, "--runs must be positive, got " + std::to_string(runs));
+  const std::uint64_t seed = vm["seed"].as<std::uint64_t>();
+  const long max_steps = vm["max-steps"].as<long>();
+  if (max_steps <= 0)
+    throw models::InputError({}, "--max-steps must be positive, got " + std::to_string(max_steps));
+  const bool json = vm.count("json") > 0;
+  std::optional<std::size_t> show;
+  if (vm.count("show")) {
+    const long k = vm["show"].as<long>();
+    if (k <= 0 || k > runs) throw models::InputError({}, "--show must name a run from 1 to --runs");
+    show = static_cast<std::size_t>(k);
+  }
+  const bool all_steps = vm.count("all-steps") > 0;
+  const bool synthesis = vm.count("program") || vm.count("platform") || vm.count("constraints");
+  if (synthesis && vm.count("model"))
+    throw models::InputError({},
+                             "give either MODEL.xml (a TIGA model) or --program/--platform/--constraints "
+                             "(a synthesis game), not both");
+  if (!synthesis && !vm.count("model"))
+    throw models::InputError({}, "nothing to simulate: give MODEL.xml or --program/--platform/--constraints");
+
+  // The game: a synthesis game or a query of a TIGA model.
+  std::unique_ptr<SynthesisGame> synth;
+  std::unique_ptr<CheckedModel> model;
+  const lang::CheckedSystem* system = nullptr;
+  const lang::CheckedQuery* query = nullptr;
+  std::optional<SynthesisRunChecker> checker;
+  if (synthesis) {
+    SynthesisInputs in;
+    if (vm.count("program")) in.program_file = vm["program"].as<std::string>();
+    if (vm.count("platform")) in.platform_files = vm["platform"].as<std::vector<std::string>>();
+    if (vm.count("constraints")) in.constraints_file = vm["constraints"].as<std::string>();
+    if (vm.count("goal")) in.goal = vm["goal"].as<std::string>();
+    models::Diagnostics diagnostics;
+    try {
+      synth = build_synthesis_game(in, diagnostics);
+    } catch (const models::InputError&) {
+      print_diagnostics(diagnostics);
+      throw;
+    }
+    print_diagnostics(diagnostics);
+    checker.emplace(*synth);  // compiles into the system: before the zone graph
+    system = &synth->system;
+    query = &synth->objective;
+  } else {
+    const auto path = vm["model"].as<std::string>();
+    model = load_checked_model(path, vm.count("queries") ? vm["queries"].as<std::string>() : "");
+    std::optional<int> number;
+    if (vm.count("query")) number = vm["query"].as<int>();
+    for (const auto* q : select_queries(*model, number, path))
+      if (is_control(q->kind)) {
+        query = q;
+        break;
+      }
+    if (!query)
+      throw models::InputError({}, number ? "query " + std::to_string(*number) + " of " + path +
+                                                " is not a control: query (only strategies can be simulated)"
+                                          : path + " has no control: query to simulate");
+    system = &model->system;
+  }
+  game::check_game_restrictions(*system);
+
+  const auto start = std::chrono::steady_clock::now();
+  solver::ZoneGraphOptions graph_options;
+  graph_options.extrapolation = solver::Extrapolation::lu_bounds;
+  graph_options.extra_constraints = {&query->p, &query->q};
+  solver::ZoneGraph graph(*system, graph_options);
+  const game::Objective objective = game::objective_of(*query);
+  game::SolverOptions options;
+  options.backward_first = objective.kind == game::ObjectiveKind::reachability;
+  game::GameResult result = game::solve(graph, objective, options);
+  const double solve_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!result.winning) {
+    if (json)
+      std::cout << "{\n  \"query\": " << json_quote(one_line(query->formula))
+                << ",\n  \"winning\": false,\n  \"runs\": 0,\n  \"exit_code\": 1\n}\n";
+    else
+      std::cout << "Query: " << one_line(query->formula)
+                << "\nThe game is lost: no controller strategy exists, nothing to simulate.\n";
+    return exit_not_satisfied;
+  }
+  const game::Strategy strategy = game::extract_strategy(graph, result);
+  game::StrategyPlayer player(graph, objective, strategy);
+  game::PlayOptions play_options;
+  play_options.max_steps = static_cast<std::size_t>(max_steps);
+  std::mt19937_64 random(seed);
+  spdlog::info("solved in {:.3f} s ({} symbolic states); playing {} runs", solve_seconds, result.states,
+               runs);
+
+  Summary summary;
+  const auto play_start = std::chrono::steady_clock::now();
+  for (long r = 0; r < runs; ++r) {
+    const game::PlayedRun run = player.play(random, play_options);
+    ++summary.runs;
+    summary.steps += run.steps.size();
+    std::vector<std::string> reasons;
+    if (run.outcome == game::RunOutcome::goal_reached) ++summary.goal;
+    if (!run.failed() && run.outcome != game::RunOutcome::goal_reached) ++summary.safe;
+    if (run.failed()) {
+      ++summary.objective_failures[game::run_outcome_name(run.outcome)];
+      reasons.push_back(std::string("objective: ") + game::run_outcome_name(run.outcome) + ": " +
+                        run.message);
+    }
+    std::optional<RunCheck> check;
+    if (checker) {
+      check = checker->check(graph, run, run.outcome == game::RunOutcome::goal_reached);
+      summary.positions += check->word.size();
+      for (const auto& c : check->violated) {
+        ++summary.constraint_violations[c];
+        reasons.push_back("constraint " + c + " is violated by the timed word (reference evaluator)");
+      }
+      if (!check->pending.empty()) ++summary.pending_at_end;
+      if (!check->program_trace_ok) {
+        ++summary.not_a_trace;
+        reasons.push_back("program: " + check->program_reason);
+      }
+      if (!check->fluent_mismatches.empty()) {
+        ++summary.fluent_mismatch;
+        std::string m;
+        for (const auto& f : check->fluent_mismatches) m += (m.empty() ? "" : "; ") + f;
+        reasons.push_back("final fluents differ from the Golog interpreter's: " + m);
+      }
+    }
+    if (show && *show == static_cast<std::size_t>(r + 1) && !json) {
+      std::cout << "Run " << r + 1 << ":\n";
+      if (!checker || all_steps)
+        std::cout << player.describe(run);
+      else
+        std::cout << "plant steps:\n" << checker->plant_steps_text(graph, player, run);
+      if (checker) std::cout << "timed word:\n" << SynthesisRunChecker::word_text(check->word);
+    }
+    if (reasons.empty()) continue;
+    ++summary.failed_runs;
+    if (summary.first_failure) continue;
+    summary.first_failure = static_cast<std::size_t>(r);
+    for (const auto& reason : reasons)
+      summary.first_failure_reason += (summary.first_failure_reason.empty() ? "" : "\n") + reason;
+    if (checker) {
+      summary.first_failure_text = "plant steps:\n" + checker->plant_steps_text(graph, player, run) +
+                                   "timed word:\n" + SynthesisRunChecker::word_text(check->word);
+      std::string actions;
+      for (const auto& a : check->program_actions) actions += (actions.empty() ? "" : ", ") + a;
+      summary.first_failure_text +=
+          "program actions: " + (actions.empty() ? std::string("none") : actions) + "\n";
+    } else {
+      summary.first_failure_text = player.describe(run);
+    }
+  }
+  const double play_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - play_start).count();
+  const int code = summary.failed_runs == 0 ? exit_success : exit_not_satisfied;
+
+  std::size_t objective_failed = 0, violations = 0;
+  for (const auto& [k, n] : summary.objective_failures) objective_failed += n;
+  for (const auto& [k, n] : summary.constraint_violations) violations += n;
+  if (json) {
+    std::cout << "{\n  \"query\": " << json_quote(one_line(query->formula)) << ",\n  \"winning\": true"
+              << ",\n  \"runs\": " << summary.runs << ",\n  \"seed\": " << seed
+              << ",\n  \"steps\": " << summary.steps << ",\n  \"positions\": " << summary.positions
+              << ",\n  \"goal_reached\": " << summary.goal << ",\n  \"safe\": " << summary.safe
+              << ",\n  \"failed_runs\": " << summary.failed_runs << ",\n  \"objective_failures\": {";
+    bool first = true;
+    for (const auto& [k, n] : summary.objective_failures) {
+      std::cout << (first ? "" : ", ") << json_quote(k) << ": " << n;
+      first = false;
+    }
+    std::cout << "},\n  \"constraint_violations\": {";
+    first = true;
+    for (const auto& [k, n] : summary.constraint_violations) {
+      std::cout << (first ? "" : ", ") << json_quote(k) << ": " << n;
+      first = false;
+    }
+    std::cout << "},\n  \"not_a_program_trace\": " << summary.not_a_trace
+              << ",\n  \"fluent_mismatches\": " << summary.fluent_mismatch
+              << ",\n  \"pending_at_end\": " << summary.pending_at_end
+              << ",\n  \"solve_seconds\": " << solve_seconds << ",\n  \"simulate_seconds\": " << play_seconds;
+    if (summary.first_failure)
+      std::cout << ",\n  \"first_failure\": {\"run\": " << *summary.first_failure + 1
+                << ", \"reason\": " << json_quote(summary.first_failure_reason)
+                << ", \"run_text\": " << json_quote(summary.first_failure_text) << "}";
+    std::cout << ",\n  \"exit_code\": " << code << "\n}\n";
+    return code;
+  }
+  std::cout << "Query: " << one_line(query->formula) << "\n";
+  std::cout << "Simulated " << summary.runs << " runs (seed " << seed << "): " << summary.steps << " steps";
+  if (checker) std::cout << ", " << summary.positions << " timed-word positions";
+  std::cout << "\n";
+  spdlog::info("simulated in {:.3f} s", play_seconds);
+  std::cout << "  objective: " << summary.goal << " reached the goal";
+  if (summary.safe) std::cout << ", " << summary.safe << " stayed safe (step limit or deadlock)";
+  std::cout << ", " << objective_failed << " failed";
+  for (const auto& [k, n] : summary.objective_failures) std::cout << " [" << k << ": " << n << "]";
+  std::cout << "\n";
+  if (checker) {
+    std::cout << "  constraints (MTL reference evaluator): " << violations << " violations";
+    for (const auto& c : synth->constraints) {
+      auto it = summary.constraint_violations.find(c.name);
+      std::cout << (c.name == synth->constraints.front().name ? " (" : ", ") << c.name << ": "
+                << (it == summary.constraint_violations.end() ? 0 : it->second);
+    }
+    std::cout << (synth->constraints.empty() ? "" : ")") << "\n";
+    if (summary.pending_at_end)
+      std::cout << "  " << summary.pending_at_end
+                << " runs stopped with an obligation still open (not a violation)\n";
+    if (synth->program)
+      std::cout << "  program (Golog interpreter): " << summary.not_a_trace << " runs not a program trace, "
+                << summary.fluent_mismatch << " with final fluents different\n";
+  }
+  if (summary.first_failure) {
+    std::cout << summary.failed_runs << " of " << summary.runs << " runs FAIL. First failing run: #"
+              << *summary.first_failure + 1 << "\n"
+              << summary.first_failure_reason << "\n"
+              << summary.first_failure_text;
+  } else {
+    std::cout << "All runs pass.\n";
+  }
+  return code;
+}
+
+int run_simulate(const po::variables_map& vm) {
+  try {
+    return simulate(vm);
+  } catch (const solver::ModelError& e) {
+    // Outside the analysed subset, or a run-time error of the model.
+    std::cerr << "error: " << (e.where().line > 0 ? e.where().to_string() + ": " : std::string()) << e.what()
+              << "\n";
+    return exit_bad_input;
+  }
+}
+
+const CommandRegistrar registrar{Command{
+    "simulate",
+    "play the synthesised strategy against a random environment and check every run (objective, MTL, Golog)",
+    "gotiga simulate (MODEL.xml [--query N] | [--program P.golog] --platform R.xml [--platform ...] "
+    "[--constraints C.mtl] [--goal PRED]) [--runs N] [--seed S] [--max-steps K] [--show K [--all-steps]] "
+    "[--json]",
+    [](po::options_description& options, po::positional_options_description& positional) {
+      options.add_options()("model", po::value<std::string>(), "a UPPAAL-TIGA model with a control: query")(
+          "queries", po::value<std::string>(), "a .q query file for MODEL (replaces embedded queries)")(
+          "query", po::value<int>(), "simulate query number N of MODEL (default: its first control: query)")(
+          "program", po::value<std::string>(), "the Golog program (.golog)")(
+          "platform", po::value<std::vector<std::string>>()->composing(),
+          "a platform model (UPPAAL XML); may be repeated")("constraints", po::value<std::string>(),
+                                                            "the MTL constraints (.mtl)")(
+          "goal", po::value<std::string>(), "without --program: the goal predicate over the platform")(
+          "runs", po::value<long>()->default_value(100), "number of runs")(
+          "seed", po::value<std::uint64_t>()->default_value(1), "seed of the random environment")(
+          "max-steps", po::value<long>()->default_value(10'000),
+          "discrete steps per run (observer steps included) before a run is cut")(
+          "show", po::value<long>(), "also print run number K (from 1)")(
+          "all-steps", "with --show: every step, the observers' zero-time bookkeeping included")(
+          "json", "print the summary as JSON on stdout");
+      positional.add("model", 1).add("queries", 1);
+    },
+    run_simulate}};
+
+}  // namespace
+}  // namespace gotiga::cli

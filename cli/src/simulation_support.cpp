@@ -1,0 +1,199 @@
+#include "gotiga/cli/simulation_support.hpp"
+
+#include <map>
+
+#include "gotiga/golog/interpreter.hpp"
+#include "gotiga/mtl2ta/grounding.hpp"
+#include "gotiga/solver/game/strategy.hpp"
+
+namespace gotiga::cli {
+
+namespace lang = models::language;
+namespace game = solver::game;
+
+SynthesisRunChecker::SynthesisRunChecker(SynthesisGame& game) : game_(game), evaluator_(game.system.program) {
+  lang::CheckedSystem& system = game.system;
+  models::Diagnostics diagnostics;
+  // The propositions of the word: every atom of the constraints, by its
+  // UPPAAL expression over the combined network.
+  std::map<std::string, std::string> atoms;
+  for (const auto& c : game.constraints)
+    for (const auto& a : mtl2ta::atoms_of(*c.formula)) atoms.emplace(a.key(), a.uppaal_expression());
+  for (const auto& [key, expression] : atoms) {
+    models::Text text;
+    text.text = expression;
+    text.origin = models::SourceLocation{"<atom " + key + ">", 0, 0, {}};
+    atoms_.push_back({key, lang::compile_predicate(system, text, diagnostics)});
+  }
+  if (game.program) {
+    const golog::Theory& theory = *game.program->theory;
+    for (golog::AtomIndex i = 0; i < theory.atom_count(); ++i) {
+      models::Text text;
+      text.text = theory.uppaal_atom(i);
+      text.origin = models::SourceLocation{"<fluent " + theory.atom_name(i) + ">", 0, 0, {}};
+      fluents_.push_back({theory.atom_name(i), lang::compile_expression(system, text, diagnostics)});
+    }
+  }
+  diagnostics.throw_if_errors();
+  obs_turn_ = slot("obs_turn");
+  program_action_ = slot("program_action");
+  if (const lang::Process* p = system.find_process("Program"); p && game.program) {
+    program_process_ = static_cast<std::int32_t>(p - system.processes.data());
+    // A program step is an edge of the PTA that records its action; the
+    // second half of an edge split by the observer composition is not.
+    for (const auto& e : p->edges)
+      program_edge_.push_back(e.document &&
+                              e.document->assignment.text.find("program_action") != std::string::npos);
+  }
+  for (const auto& c : game.constraints) {
+    ConstraintInfo info{&c, -1};
+    for (const auto& o : game.observers.observers)
+      if (o.constraint_name == c.name && !o.pending_variable.empty()) info.pending = slot(o.pending_variable);
+    constraints_.push_back(info);
+  }
+  for (const auto& p : system.processes) {
+    const auto t = static_cast<std::size_t>(p.template_index);
+    observer_process_.push_back(t < game.template_origins.size() &&
+                                game.template_origins[t] == TemplateOrigin::observer);
+  }
+}
+
+std::int32_t SynthesisRunChecker::slot(const std::string& variable) const {
+  const auto& vars = game_.system.variables;
+  for (std::size_t k = 0; k < vars.size(); ++k)
+    if (vars[k].name == variable) return static_cast<std::int32_t>(k);
+  return -1;
+}
+
+std::int64_t SynthesisRunChecker::value(solver::ZoneGraph& graph, solver::DiscreteId state,
+                                        const lang::Expression& e) {
+  const auto locations = graph.store().locations(state);
+  const auto variables = graph.store().variables(state);
+  lang::EvaluationContext context;
+  context.state = variables.data();
+  context.locations = locations.data();
+  context.location_count = static_cast<std::int32_t>(locations.size());
+  return evaluator_.evaluate(e, context);
+}
+
+bool SynthesisRunChecker::is_observer_step(solver::ZoneGraph& graph, const game::PlayedStep& step) const {
+  const solver::Transition& t = graph.transitions(step.source)[step.transition];
+  for (const auto& e : t.edges)
+    if (!observer_process_[static_cast<std::size_t>(e.process)]) return false;
+  return true;
+}
+
+RunCheck SynthesisRunChecker::check(solver::ZoneGraph& graph, const game::PlayedRun& run, bool finished) {
+  RunCheck result;
+  const auto& theory_program = game_.program;
+  auto action_name = [&](solver::DiscreteId state) -> std::string {
+    if (program_action_ < 0 || !theory_program) return "";
+    const std::int32_t a = graph.store().variables(state)[static_cast<std::size_t>(program_action_)];
+    return a > 0 ? theory_program->theory->step_name(static_cast<golog::StepId>(a - 1)) : "";
+  };
+  // A position: a state in which the observers have settled (after a plant
+  // step, or the initial state once observed).
+  auto observe = [&](solver::DiscreteId state, const game::ClockValuation& v, const game::Rational& time) {
+    if (obs_turn_ >= 0 && graph.store().variables(state)[static_cast<std::size_t>(obs_turn_)] != 0) return;
+    mtl2ta::Position p;
+    p.time = mtl2ta::Time(time.num, time.den);
+    p.action = result.word.empty() ? "" : action_name(state);
+    for (const auto& a : atoms_) {
+      const bool holds = a.predicate.has_clocks ? game::contains(graph.evaluate(a.predicate, state), v)
+                                                : graph.holds_discretely(a.predicate, state);
+      if (holds) p.true_atoms.insert(a.key);
+    }
+    result.word.push_back(std::move(p));
+  };
+  observe(run.initial, run.initial_valuation, game::Rational{});
+  std::optional<golog::Interpreter> interpreter_storage;
+  if (theory_program) interpreter_storage.emplace(*theory_program);
+  std::vector<golog::StepId> trace;
+  for (const auto& step : run.steps) {
+    observe(step.target, step.valuation, step.time);
+    if (program_process_ < 0) continue;
+    const golog::Interpreter& interpreter = *interpreter_storage;
+    const solver::Transition& t = graph.transitions(step.source)[step.transition];
+    for (const auto& e : t.edges)
+      if (e.process == program_process_ && program_edge_[static_cast<std::size_t>(e.edge)]) {
+        const std::string name = action_name(step.target);
+        result.program_actions.push_back(name);
+        if (auto id = interpreter.find_step(name))
+          trace.push_back(*id);
+        else
+          result.program_reason = "the program step '" + name + "' is not an action of the program";
+      }
+  }
+
+  if (!result.word.empty())
+    for (const auto& info : constraints_) {
+      if (mtl2ta::holds(*info.constraint->formula, result.word)) continue;
+      const bool open = info.pending >= 0 &&
+                        graph.store().variables(run.final_state)[static_cast<std::size_t>(info.pending)] != 0;
+      (finished || !open ? result.violated : result.pending).push_back(info.constraint->name);
+    }
+
+  if (theory_program) {
+    result.program_checked = true;
+    const golog::Interpreter::Result r = interpreter_storage->run(trace);
+    if (!result.program_reason.empty()) {
+      result.program_trace_ok = false;
+    } else if (!r.executable) {
+      result.program_trace_ok = false;
+      result.program_reason = "not a run of the program: " + r.reason;
+    } else if (finished && !r.trace) {
+      result.program_trace_ok = false;
+      result.program_reason = "the run finished but the program is not in a final configuration: " + r.reason;
+    }
+    if (r.executable)
+      for (std::size_t i = 0; i < fluents_.size(); ++i) {
+        const bool network = value(graph, run.final_state, fluents_[i].value) != 0;
+        const bool program = r.state.get(i);
+        if (network != program)
+          result.fluent_mismatches.push_back(fluents_[i].name + ": network " + (network ? "true" : "false") +
+                                             ", interpreter " + (program ? "true" : "false"));
+      }
+  }
+  return result;
+}
+
+std::string SynthesisRunChecker::word_text(const mtl2ta::TimedWord& word) {
+  std::string s;
+  for (std::size_t k = 0; k < word.size(); ++k) {
+    s += "  " + std::to_string(k) + ". t=" + word[k].time.to_string();
+    if (!word[k].action.empty()) s += " " + word[k].action;
+    s += " {";
+    bool first = true;
+    for (const auto& a : word[k].true_atoms) {
+      s += (first ? "" : ", ") + a;
+      first = false;
+    }
+    s += "}\n";
+  }
+  return s;
+}
+
+std::string SynthesisRunChecker::plant_steps_text(solver::ZoneGraph& graph,
+                                                  const game::StrategyPlayer& player,
+                                                  const game::PlayedRun& run) const {
+  std::string s = "  start " + graph.describe_discrete(run.initial) + "\n";
+  std::size_t n = 0;
+  for (const auto& step : run.steps) {
+    if (is_observer_step(graph, step)) continue;
+    // The plant's edges only: the observers' receiving edges are bookkeeping.
+    solver::Transition t = graph.transitions(step.source)[step.transition];
+    std::erase_if(t.edges, [&](const solver::EdgeInstance& e) {
+      return observer_process_[static_cast<std::size_t>(e.process)];
+    });
+    s += "  " + std::to_string(++n) + ". t=" + step.time.to_string() + " " +
+         (step.by_controller ? "controller"
+          : step.preempted   ? "environment (at the controller's instant)"
+                             : "environment") +
+         ": " + game::transition_text(graph, t) + "  [" + player.describe_valuation(step.valuation) + "]\n";
+  }
+  s += "  end at t=" + run.end_time.to_string() + ": " + game::run_outcome_name(run.outcome) + ": " +
+       run.message + "\n";
+  return s;
+}
+
+}  // namespace gotiga::cli
