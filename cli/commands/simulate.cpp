@@ -36,7 +36,7 @@ struct Summary {
   std::size_t goal = 0, safe = 0;
   std::map<std::string, std::size_t> objective_failures;  // by outcome
   std::map<std::string, std::size_t> constraint_violations;
-  std::size_t not_a_trace = 0, fluent_mismatch = 0;
+  std::size_t not_a_trace = 0, fluent_mismatch = 0, stuck_in_observers = 0, timelocks = 0;
   std::size_t pending_at_end = 0;  // safety runs: obligations open when the run stops (not violations)
   std::optional<std::size_t> first_failure;
   std::string first_failure_text, first_failure_reason;
@@ -143,6 +143,7 @@ int simulate(const po::variables_map& vm) {
     std::vector<std::string> reasons;
     if (run.outcome == game::RunOutcome::goal_reached) ++summary.goal;
     if (!run.failed() && run.outcome != game::RunOutcome::goal_reached) ++summary.safe;
+    if (run.outcome == game::RunOutcome::safe_deadlock) ++summary.timelocks;
     if (run.failed()) {
       ++summary.objective_failures[game::run_outcome_name(run.outcome)];
       reasons.push_back(std::string("objective: ") + game::run_outcome_name(run.outcome) + ": " +
@@ -157,6 +158,13 @@ int simulate(const po::variables_map& vm) {
         reasons.push_back("constraint " + c + " is violated by the timed word (reference evaluator)");
       }
       if (!check->pending.empty()) ++summary.pending_at_end;
+      if (check->stuck_in_observers) {
+        ++summary.stuck_in_observers;
+        reasons.push_back(
+            "timelock inside the observers' zero-time evaluation of the last step: the strategy never lets "
+            "the "
+            "observers record it (time cannot pass, so the run cannot go on)");
+      }
       if (!check->program_trace_ok) {
         ++summary.not_a_trace;
         reasons.push_back("program: " + check->program_reason);
@@ -219,6 +227,8 @@ int simulate(const po::variables_map& vm) {
     }
     std::cout << "},\n  \"not_a_program_trace\": " << summary.not_a_trace
               << ",\n  \"fluent_mismatches\": " << summary.fluent_mismatch
+              << ",\n  \"stuck_in_observers\": " << summary.stuck_in_observers
+              << ",\n  \"timelocks\": " << summary.timelocks
               << ",\n  \"pending_at_end\": " << summary.pending_at_end
               << ",\n  \"solve_seconds\": " << solve_seconds << ",\n  \"simulate_seconds\": " << play_seconds;
     if (summary.first_failure)
@@ -234,7 +244,11 @@ int simulate(const po::variables_map& vm) {
   std::cout << "\n";
   spdlog::info("simulated in {:.3f} s", play_seconds);
   std::cout << "  objective: " << summary.goal << " reached the goal";
-  if (summary.safe) std::cout << ", " << summary.safe << " stayed safe (step limit or deadlock)";
+  if (summary.safe) {
+    std::cout << ", " << summary.safe << " stayed safe";
+    if (summary.timelocks)
+      std::cout << " (" << summary.timelocks << " of them ending where time cannot pass and nobody moves)";
+  }
   std::cout << ", " << objective_failed << " failed";
   for (const auto& [k, n] : summary.objective_failures) std::cout << " [" << k << ": " << n << "]";
   std::cout << "\n";
@@ -246,6 +260,9 @@ int simulate(const po::variables_map& vm) {
                 << (it == summary.constraint_violations.end() ? 0 : it->second);
     }
     std::cout << (synth->constraints.empty() ? "" : ")") << "\n";
+    if (summary.stuck_in_observers)
+      std::cout << "  " << summary.stuck_in_observers
+                << " runs stuck inside the observers' evaluation of a step (a timelock that hides it)\n";
     if (summary.pending_at_end)
       std::cout << "  " << summary.pending_at_end
                 << " runs stopped with an obligation still open (not a violation)\n";

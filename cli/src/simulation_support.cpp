@@ -93,8 +93,12 @@ RunCheck SynthesisRunChecker::check(solver::ZoneGraph& graph, const game::Played
   };
   // A position: a state in which the observers have settled (after a plant
   // step, or the initial state once observed).
-  auto observe = [&](solver::DiscreteId state, const game::ClockValuation& v, const game::Rational& time) {
-    if (obs_turn_ >= 0 && graph.store().variables(state)[static_cast<std::size_t>(obs_turn_)] != 0) return;
+  auto settled = [&](solver::DiscreteId state) {
+    return obs_turn_ < 0 || graph.store().variables(state)[static_cast<std::size_t>(obs_turn_)] == 0;
+  };
+  auto observe = [&](solver::DiscreteId state, const game::ClockValuation& v, const game::Rational& time,
+                     bool unsettled_too) {
+    if (!unsettled_too && !settled(state)) return;
     mtl2ta::Position p;
     p.time = mtl2ta::Time(time.num, time.den);
     p.action = result.word.empty() ? "" : action_name(state);
@@ -105,12 +109,12 @@ RunCheck SynthesisRunChecker::check(solver::ZoneGraph& graph, const game::Played
     }
     result.word.push_back(std::move(p));
   };
-  observe(run.initial, run.initial_valuation, game::Rational{});
+  observe(run.initial, run.initial_valuation, game::Rational{}, false);
   std::optional<golog::Interpreter> interpreter_storage;
   if (theory_program) interpreter_storage.emplace(*theory_program);
   std::vector<golog::StepId> trace;
   for (const auto& step : run.steps) {
-    observe(step.target, step.valuation, step.time);
+    observe(step.target, step.valuation, step.time, false);
     if (program_process_ < 0) continue;
     const golog::Interpreter& interpreter = *interpreter_storage;
     const solver::Transition& t = graph.transitions(step.source)[step.transition];
@@ -125,6 +129,16 @@ RunCheck SynthesisRunChecker::check(solver::ZoneGraph& graph, const game::Played
       }
   }
 
+  // A run that stops before the observers have seen its last plant step
+  // (cut by the step limit, or stuck in their zero-time evaluation) still
+  // took that step: its post-state is the last position. The observers only
+  // write their own variables, so the plant's state is already final there.
+  if (!settled(run.final_state)) {
+    observe(run.final_state, run.final_valuation, run.end_time, true);
+    result.last_step_unobserved = true;
+    result.stuck_in_observers =
+        run.outcome == game::RunOutcome::deadlock || run.outcome == game::RunOutcome::safe_deadlock;
+  }
   if (!result.word.empty())
     for (const auto& info : constraints_) {
       if (mtl2ta::holds(*info.constraint->formula, result.word)) continue;

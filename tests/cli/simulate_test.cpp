@@ -112,6 +112,28 @@ TEST(Simulate, AFailingRunIsReportedWithExitOne) {
   EXPECT_TRUE(has(r.out, "start (Robot.Idle, Door.Closed)")) << r.out;
 }
 
+TEST(Simulate, SafetyWithoutAGoalNeverHidesAViolation) {
+  // The robot at the door, no program and no goal: control: A[] !violated.
+  // Every run must either keep both constraints, or, if the strategy lets the
+  // robot be crushed and then blocks the observers (a timelock in their
+  // committed chain, which a safety objective alone does not forbid), the
+  // simulation must say so: the crushing step is the word's last position.
+  const std::string mtl =
+      std::string(::testing::TempDir()) + "simulate_door_" + std::to_string(::getpid()) + ".mtl";
+  std::ofstream(mtl) << "never_crushed: G !{Robot.Crushed}\n";
+  auto r = run_gotiga("simulate --platform " + source("examples/uppaal/robot-door.xml") + " --constraints '" +
+                      mtl + "' --runs 40 --max-steps 300");
+  std::remove(mtl.c_str());
+  if (r.exit_code == 0) {
+    EXPECT_TRUE(has(r.out, "0 violations")) << r.out;
+  } else {
+    ASSERT_EQ(r.exit_code, 1) << r.out << r.err;
+    EXPECT_TRUE(has(r.out, "constraint never_crushed is violated by the timed word")) << r.out;
+    EXPECT_TRUE(has(r.out, "timelock inside the observers' zero-time evaluation")) << r.out;
+    EXPECT_TRUE(has(r.out, "Robot.Passing->Robot.Crushed")) << r.out;
+  }
+}
+
 TEST(Simulate, BadInputExitsTwo) {
   EXPECT_EQ(run_gotiga("simulate").exit_code, 2);
   EXPECT_EQ(run_gotiga("simulate /no/such/model.xml").exit_code, 2);

@@ -28,8 +28,16 @@ struct RunCheck {
   bool program_trace_ok = true;                // the actions are a trace (a prefix if the run did not finish)
   std::string program_reason;                  // why not
   std::vector<std::string> fluent_mismatches;  // "RAt(m1): network true, interpreter false"
+  // The run ended before the observers had seen its last plant step (that
+  // step's state is then the word's last position).
+  bool last_step_unobserved = false;
+  // ... because nobody moves inside the observers' zero-time evaluation: a
+  // timelock the controller uses to keep a violation from being recorded.
+  bool stuck_in_observers = false;
 
-  [[nodiscard]] bool ok() const { return violated.empty() && program_trace_ok && fluent_mismatches.empty(); }
+  [[nodiscard]] bool ok() const {
+    return violated.empty() && program_trace_ok && fluent_mismatches.empty() && !stuck_in_observers;
+  }
 };
 
 class SynthesisRunChecker {
