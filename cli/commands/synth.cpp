@@ -140,7 +140,7 @@ int run_synth(const po::variables_map& vm) {
     game::Strategy shown = plant_states_only(graph, *g, *strategy, omitted);
     if (strategy_format == "text") strategy_output = synthesis_strategy_text(graph, *g, *strategy).text;
     if (strategy_format == "json") strategy_output = game::strategy_json(graph, shown);
-    if (strategy_format == "dot") strategy_output = game::strategy_dot(graph, shown);
+    if (strategy_format == "dot") strategy_output = synthesis_strategy_dot(graph, *g, *strategy);
     if (want_dot) {
       const std::filesystem::path dir = vm["dot"].as<std::string>();
       std::error_code ec;
@@ -159,7 +159,7 @@ int run_synth(const po::variables_map& vm) {
       if (!g->observers.observers.empty())
         write_dot((dir / "observers.dot").string(), exporters::to_dot(g->part(TemplateOrigin::observer)), png,
                   written);
-      write_dot((dir / "strategy.dot").string(), game::strategy_dot(graph, shown), png, written);
+      write_dot((dir / "strategy.dot").string(), synthesis_strategy_dot(graph, *g, *strategy), png, written);
     }
   }
   const double total_seconds = seconds_since(total_start);

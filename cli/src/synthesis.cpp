@@ -187,6 +187,36 @@ void add_platform(models::Network& plant, std::vector<TemplateOrigin>& origins,
   }
 }
 
+// A running timed action must end by its upper bound. Under TIGA's rules the
+// environment is forced to end it there only if the program has no
+// controllable move at that instant (docs/semantics.md, Fig. 4c); with
+// concurrent branches it usually has one, and then "nobody moves" would
+// count against the controller. So at the bound the end comes first: a
+// controllable program edge leaving a location with invariant `c <= u` gets
+// the guard `c < u` (docs/synthesis.md). The controller can still act in
+// the same instant, right after the end.
+int ends_first_at_the_bound(models::Template& program) {
+  static const std::regex bound(R"((\bc\d+)\s*<=\s*(\d+))");
+  std::map<std::string, std::string> strict;  // location id -> "c0 < 4 && ..."
+  for (const auto& l : program.locations) {
+    std::string g;
+    for (auto it = std::sregex_iterator(l.invariant.text.begin(), l.invariant.text.end(), bound);
+         it != std::sregex_iterator(); ++it)
+      g += (g.empty() ? "" : " && ") + (*it)[1].str() + " < " + (*it)[2].str();
+    if (!g.empty()) strict[l.id] = g;
+  }
+  int guarded = 0;
+  for (auto& e : program.edges) {
+    auto it = strict.find(e.source);
+    if (!e.controllable || it == strict.end()) continue;
+    const std::string old = trim(e.guard.text);
+    e.guard.text = old.empty() ? it->second : it->second + " && (" + old + ")";
+    e.guard.modified = true;
+    ++guarded;
+  }
+  return guarded;
+}
+
 // Identifier atoms of the constraints that are not fluents must be platform globals.
 void check_identifier_atoms(const std::vector<mtl2ta::Constraint>& constraints,
                             const std::map<std::string, std::string>& globals, bool with_program,
@@ -258,6 +288,7 @@ std::unique_ptr<SynthesisGame> build_synthesis_game(const SynthesisInputs& input
     }
     plant.declarations = pta.network.declarations;
     for (auto& t : pta.network.templates) {
+      ends_first_at_the_bound(t);
       names.insert(t.name.text);
       game->input_templates.push_back(t);
       game->input_origins.push_back(TemplateOrigin::program);

@@ -1,5 +1,6 @@
 #include "gotiga/cli/synthesis_strategy.hpp"
 
+#include <map>
 #include <set>
 
 namespace gotiga::cli {
@@ -131,6 +132,92 @@ ReadableStrategy synthesis_strategy_text(solver::ZoneGraph& graph, const Synthes
   if (r.states == 0)
     r.text = controller ? "(no decision is needed)\n" : "(the initial state is already lost)\n";
   return r;
+}
+
+namespace {
+
+std::string dot_quote(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+// " | " separated state line -> one part per line.
+std::string dot_lines(const std::string& line) {
+  std::string out;
+  std::size_t start = 0;
+  while (true) {
+    const auto bar = line.find(" | ", start);
+    out += line.substr(start, bar == std::string::npos ? std::string::npos : bar - start);
+    if (bar == std::string::npos) break;
+    out += "\n";
+    start = bar + 3;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string synthesis_strategy_dot(solver::ZoneGraph& graph, const SynthesisGame& g,
+                                   const game::Strategy& strategy) {
+  std::size_t omitted = 0;
+  const game::Strategy shown = plant_states_only(graph, g, strategy, omitted);
+  std::map<solver::DiscreteId, const game::StateStrategy*> all, plant;
+  for (const auto& s : strategy.states) all[s.discrete] = &s;
+  for (const auto& s : shown.states) plant[s.discrete] = &s;
+  // The observers step in zero time after each plant step: follow their
+  // (deterministic) moves to the next plant state.
+  auto next_plant_state = [&](solver::DiscreteId d) {
+    for (int guard = 0; guard < 256 && !plant.count(d); ++guard) {
+      auto it = all.find(d);
+      if (it == all.end()) break;
+      const game::StrategyRule* move = nullptr;
+      for (const auto& r : it->second->rules)
+        if (r.transition) move = &r;
+      if (!move) break;
+      d = graph.transitions(d)[*move->transition].target;
+    }
+    return d;
+  };
+  const bool controller = strategy.player == game::Strategy::Player::controller;
+  std::string out =
+      "digraph strategy {\n  rankdir=TB;\n  node [shape=box, fontsize=10];\n  edge [fontsize=9];\n";
+  out += "  label=" +
+         dot_quote(controller ? "Strategy of the controller (dashed: the environment, forced)"
+                              : "Counter-strategy of the environment") +
+         ";\n";
+  std::set<solver::DiscreteId> drawn;
+  auto node = [&](solver::DiscreteId d, const std::string& extra) {
+    if (!drawn.insert(d).second) return;
+    out += "  s" + std::to_string(d) + " [label=" + dot_quote(dot_lines(state_line(graph, g, d)) + extra) +
+           (plant.count(d) ? "" : ", style=rounded, peripheries=2") + "];\n";
+  };
+  for (const auto& s : shown.states) {
+    std::string wait;
+    for (const auto& r : s.rules)
+      if (!r.transition) wait = "\nwait while " + game::federation_text(graph, r.zone);
+    node(s.discrete, wait);
+  }
+  for (const auto& s : shown.states) {
+    const auto& transitions = graph.transitions(s.discrete);
+    for (const auto& r : s.rules) {
+      if (!r.transition) continue;
+      const solver::Transition& t = transitions[*r.transition];
+      std::string moves;
+      for (const auto& e : t.edges)
+        if (!is_observer(g, g.system.processes[static_cast<std::size_t>(e.process)]))
+          moves += (moves.empty() ? "" : " + ") + move_name(g.system, e);
+      const solver::DiscreteId target = next_plant_state(t.target);
+      node(target, "");
+      out += "  s" + std::to_string(s.discrete) + " -> s" + std::to_string(target) +
+             " [label=" + dot_quote(moves + "\nwhen " + game::federation_text(graph, r.zone)) +
+             (t.controllable ? "" : ", style=dashed") + "];\n";
+    }
+  }
+  return out + "}\n";
 }
 
 }  // namespace gotiga::cli

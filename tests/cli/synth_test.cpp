@@ -199,3 +199,21 @@ TEST(Synth, BadInputIsExitTwoWithPositionAndNoOutputFile) {
   EXPECT_EQ(bad_goal.exit_code, 2);
   EXPECT_NE(bad_goal.err.find("--goal"), std::string::npos) << bad_goal.err;
 }
+
+TEST(Synth, CameraIsOnWhileTheRobotGrasps) {
+  const std::string camera = "--program '" + examples + "tacos-camera/program.golog' --constraints '" +
+                             examples + "tacos-camera/constraints.mtl'";
+  auto r = run_gotiga("synth " + camera + " --strategy text");
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_LT(position(r.out, "do        Program: s_boot_camera"),
+            position(r.out, "do        Program: s_grasp"));
+  EXPECT_LT(position(r.out, "do        Program: s_grasp"),
+            position(r.out, "do        Program: s_shutdown_camera"));
+  // Ends come first at a running action's upper bound: the exported game
+  // carries the strict guards, so UPPAAL-TIGA solves the same game.
+  const std::string xml = temp_path("camera.xml");
+  ASSERT_EQ(run_gotiga("synth " + camera + " -o '" + xml + "'").exit_code, 0);
+  EXPECT_NE(slurp(xml).find("c0 &lt; 2"), std::string::npos);
+  EXPECT_EQ(run_gotiga("solve '" + xml + "' --query 1").exit_code, 0);
+  std::filesystem::remove(xml);
+}

@@ -22,7 +22,12 @@ struct ReadableStrategy {
 ReadableStrategy synthesis_strategy_text(solver::ZoneGraph& graph, const SynthesisGame& game,
                                          const solver::game::Strategy& strategy);
 
-// The strategy without those states (for JSON and dot).
+// Graphviz: one box per plant state (with where to wait), one arrow per move
+// to the next plant state (after the observers' zero-time steps).
+std::string synthesis_strategy_dot(solver::ZoneGraph& graph, const SynthesisGame& game,
+                                   const solver::game::Strategy& strategy);
+
+// The strategy without those states (for JSON).
 solver::game::Strategy plant_states_only(solver::ZoneGraph& graph, const SynthesisGame& game,
                                          const solver::game::Strategy& strategy, std::size_t& omitted);
 
