@@ -91,6 +91,22 @@ TEST(StrategyPlayer, EveryWonQueryOfConcur05) {
   EXPECT_GE(won_queries, 8u);
 }
 
+TEST(StrategyPlayer, EveryWonQueryOfTheTigaDemos) {
+  // Forced synchronisations (prodcell), parameterised processes (boxes).
+  std::size_t won_queries = 0;
+  for (const std::string name : {"toy11", "toy18", "prodcell-control-det", "boxescontrol-cav07"}) {
+    auto m = load_file(corpus_path("tiga/" + name + ".xml"), corpus_path("tiga/" + name + ".q"));
+    ASSERT_FALSE(m->diagnostics.has_errors()) << diagnostics_text(m->diagnostics);
+    for (std::size_t k = 0; k < m->queries.size(); ++k) {
+      if (!is_control_query(m->queries[k]) || !won(*m, k)) continue;
+      ++won_queries;
+      const Played p = play_query(*m, k, 30, 100 + k);
+      EXPECT_EQ(p.failures, 0u) << name << ": " << m->queries[k].formula << "\n" << p.first_failure;
+    }
+  }
+  EXPECT_GE(won_queries, 4u);
+}
+
 TEST(StrategyPlayer, RobotDoorPassesUnharmed) {
   auto m = load_file(std::string(GOTIGA_SOURCE_DIR) + "/examples/uppaal/robot-door.xml");
   ASSERT_FALSE(m->diagnostics.has_errors()) << diagnostics_text(m->diagnostics);
