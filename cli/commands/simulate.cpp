@@ -34,6 +34,8 @@ bool is_control(lang::QueryKind kind) {
 struct Summary {
   std::size_t runs = 0, steps = 0, positions = 0, failed_runs = 0;
   std::size_t goal = 0, safe = 0;
+  // How varied the environment was: its moves, ties, steps at fractional instants.
+  std::size_t environment_moves = 0, preemptions = 0, fractional = 0;
   std::map<std::string, std::size_t> objective_failures;  // by outcome
   std::map<std::string, std::size_t> constraint_violations;
   std::size_t not_a_trace = 0, fluent_mismatch = 0, stuck_in_observers = 0, timelocks = 0;
@@ -140,6 +142,11 @@ int simulate(const po::variables_map& vm) {
     const game::PlayedRun run = player.play(random, play_options);
     ++summary.runs;
     summary.steps += run.steps.size();
+    for (const auto& step : run.steps) {
+      summary.environment_moves += !step.by_controller;
+      summary.preemptions += step.preempted;
+      summary.fractional += step.time.den != 1;
+    }
     std::vector<std::string> reasons;
     if (run.outcome == game::RunOutcome::goal_reached) ++summary.goal;
     if (!run.failed() && run.outcome != game::RunOutcome::goal_reached) ++summary.safe;
@@ -212,6 +219,9 @@ int simulate(const po::variables_map& vm) {
     std::cout << "{\n  \"query\": " << json_quote(one_line(query->formula)) << ",\n  \"winning\": true"
               << ",\n  \"runs\": " << summary.runs << ",\n  \"seed\": " << seed
               << ",\n  \"steps\": " << summary.steps << ",\n  \"positions\": " << summary.positions
+              << ",\n  \"environment_moves\": " << summary.environment_moves
+              << ",\n  \"preemptions\": " << summary.preemptions
+              << ",\n  \"fractional_steps\": " << summary.fractional
               << ",\n  \"goal_reached\": " << summary.goal << ",\n  \"safe\": " << summary.safe
               << ",\n  \"failed_runs\": " << summary.failed_runs << ",\n  \"objective_failures\": {";
     bool first = true;
@@ -243,6 +253,9 @@ int simulate(const po::variables_map& vm) {
   if (checker) std::cout << ", " << summary.positions << " timed-word positions";
   std::cout << "\n";
   spdlog::info("simulated in {:.3f} s", play_seconds);
+  std::cout << "  environment: " << summary.environment_moves << " moves (" << summary.preemptions
+            << " at the instant the controller moved), " << summary.fractional
+            << " steps at non-integer times\n";
   std::cout << "  objective: " << summary.goal << " reached the goal";
   if (summary.safe) {
     std::cout << ", " << summary.safe << " stayed safe";

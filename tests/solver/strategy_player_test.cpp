@@ -143,6 +143,22 @@ TEST(StrategyPlayer, TiesAtTheBoundaryAreExact) {
   }
 }
 
+TEST(StrategyPlayer, TheEnvironmentMovesAtTheControllersInstant) {
+  // A -(c, x==1)-> Goal and A -(u, x>=1)-> B -(c)-> Goal: at x == 1 the
+  // environment may take its edge at the very instant the controller moves.
+  Tmpl t{"P", "clock x;", {{"A", "x<=1"}, {"B", ""}, {"Goal", ""}}, {}, ""};
+  t.edges.push_back({"A", "Goal", "x==1", "", "", "", true});
+  t.edges.push_back({"A", "B", "x>=1", "", "", "", false});
+  t.edges.push_back({"B", "Goal", "", "", "", "", true});
+  auto m = load_text(make_xml("", {t}, "system P;"), {"control: A<> P.Goal"});
+  ASSERT_FALSE(m->diagnostics.has_errors()) << diagnostics_text(m->diagnostics);
+  const Played p = play_query(*m, 0, 100, 8);
+  EXPECT_EQ(p.failures, 0u) << p.first_failure;
+  EXPECT_EQ(p.goals, p.runs);
+  EXPECT_GT(p.preemptions, 10u);
+  EXPECT_LT(p.preemptions, 60u);
+}
+
 TEST(StrategyPlayer, StrictLowerBoundsAreTakenRightAfter) {
   // "take as soon as x > 1": the player picks a point inside (1, 2).
   Tmpl t{"P", "clock x;", {{"A", "x<=2"}, {"Goal", ""}, {"Bad", ""}}, {}, ""};
@@ -293,7 +309,7 @@ std::unique_ptr<LoadedModel> random_game(std::mt19937& rng, std::string& xml) {
 
 TEST(StrategyPlayer, RandomWonGamesAreWonOnEveryRun) {
   std::mt19937 rng(20261213);
-  std::size_t played = 0, reach_played = 0, env = 0, fractional = 0, detected = 0, broken = 0;
+  std::size_t played = 0, reach_played = 0, env = 0, fractional = 0, preempted = 0, detected = 0, broken = 0;
   for (int g = 0; g < 150; ++g) {
     std::string xml;
     auto m = random_game(rng, xml);
@@ -307,6 +323,7 @@ TEST(StrategyPlayer, RandomWonGamesAreWonOnEveryRun) {
       ++played;
       env += p.environment_moves;
       fractional += p.fractional;
+      preempted += p.preemptions;
       if (game::objective_of(m->queries[k]).kind != game::ObjectiveKind::reachability) continue;
       ASSERT_EQ(p.goals, p.runs) << m->queries[k].formula << "\n" << xml;
       ++reach_played;
@@ -333,6 +350,7 @@ TEST(StrategyPlayer, RandomWonGamesAreWonOnEveryRun) {
   EXPECT_GT(reach_played, 60u);
   EXPECT_GT(env, 100u);
   EXPECT_GT(fractional, 10u);
+  EXPECT_GT(preempted, 10u);
   EXPECT_GT(broken, 30u);
   EXPECT_EQ(detected, broken);
 }
