@@ -40,6 +40,35 @@ TEST(Simulate, CarrierBotRunsKeepEveryConstraintAndFollowTheProgram) {
   EXPECT_TRUE(has(r.out, "All runs pass.")) << r.out;
 }
 
+TEST(Simulate, EveryExample) {
+  // The deadline variant: only calibrating at m1 first wins; every run does.
+  auto deadline =
+      run_gotiga("simulate --program " + source("examples/carrier-bot/program.golog") + " --platform " +
+                 source("examples/carrier-bot/arm.xml") + " --platform " +
+                 source("examples/carrier-bot-deadline/watchdog.xml") + " --constraints " +
+                 source("examples/carrier-bot-deadline/constraints.mtl") + " --runs 200 --show 1");
+  ASSERT_EQ(deadline.exit_code, 0) << deadline.out << deadline.err;
+  EXPECT_TRUE(has(deadline.out, "200 reached the goal, 0 failed")) << deadline.out;
+  EXPECT_TRUE(has(deadline.out, "0 violations")) << deadline.out;
+  const auto word = deadline.out.find("timed word:");
+  ASSERT_NE(word, std::string::npos);
+  EXPECT_LT(deadline.out.find("{Calibrated", word), deadline.out.find("s_goto(m1,m2)", word)) << deadline.out;
+  // The slow arm under the deadline: lost, nothing to play.
+  auto slow = run_gotiga("simulate --program " + source("examples/carrier-bot/program.golog") +
+                         " --platform " + source("examples/carrier-bot-slow-arm/arm.xml") + " --platform " +
+                         source("examples/carrier-bot-deadline/watchdog.xml") + " --constraints " +
+                         source("examples/carrier-bot-deadline/constraints.mtl"));
+  EXPECT_EQ(slow.exit_code, 1) << slow.out << slow.err;
+  EXPECT_TRUE(has(slow.out, "The game is lost")) << slow.out;
+  // TACoS' robot with the camera.
+  auto camera =
+      run_gotiga("simulate --program " + source("examples/tacos-camera/program.golog") + " --constraints " +
+                 source("examples/tacos-camera/constraints.mtl") + " --runs 200");
+  ASSERT_EQ(camera.exit_code, 0) << camera.out << camera.err;
+  EXPECT_TRUE(has(camera.out, "0 violations (camera_on_while_grasping: 0)")) << camera.out;
+  EXPECT_TRUE(has(camera.out, "0 runs not a program trace, 0 with final fluents different")) << camera.out;
+}
+
 TEST(Simulate, ShowsARunAsPlantStepsAndTimedWord) {
   auto r = run_gotiga("simulate " + carrier_bot() + " --runs 5 --show 2");
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
