@@ -132,7 +132,7 @@ CompositionReport compose_observers(models::Network& plant, ObserverSet observer
         second.source = mid.id;
         second.target = e.target;
         second.synchronisation.text = std::string(step_channel) + "!";
-        second.controllable = true;
+        second.controllable = false;  // forced, like the observers' chains
         added.push_back(second);
         e.target = mid.id;
         add_update(e.assignment, std::string(turn_variable) + " = 1");

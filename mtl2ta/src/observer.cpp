@@ -512,6 +512,12 @@ struct TemplateBuilder {
     e.guard.text = guard == "true" ? "" : guard;
     e.synchronisation.text = sync;
     e.assignment.text = update;
+    // The evaluation chain runs in committed locations and belongs to the
+    // environment: committed means "at its bound", so the forced-transition
+    // rule makes the environment take it, and the controller cannot stall
+    // an observation in a timelock (docs/observers.md).
+    for (const auto& l : t.locations)
+      if (l.id == from && l.committed) e.controllable = false;
     t.edges.push_back(e);
   }
 };

@@ -217,3 +217,22 @@ TEST(Synth, CameraIsOnWhileTheRobotGrasps) {
   EXPECT_EQ(run_gotiga("solve '" + xml + "' --query 1").exit_code, 0);
   std::filesystem::remove(xml);
 }
+
+// An MTL constraint on a platform alone means what the native TIGA query
+// means: `G !{Robot.Crushed}` as safety is `control: A[] not Robot.Crushed`,
+// and with the goal it is `control: A[ not Robot.Crushed U Robot.Through ]`.
+TEST(Synth, PlatformConstraintAgreesWithTheNativeQuery) {
+  const std::string door = examples + "uppaal/robot-door.xml";
+  const std::string mtl = write_temp("door.mtl", "never_crushed: G !{Robot.Crushed}\n");
+  const int safety = run_gotiga("solve '" + door + "' --query 2").exit_code;
+  const int until = run_gotiga("solve '" + door + "' --query 1").exit_code;
+  EXPECT_EQ(run_gotiga("synth --platform '" + door + "' --constraints '" + mtl + "'").exit_code, safety);
+  EXPECT_EQ(run_gotiga("synth --platform '" + door + "' --constraints '" + mtl + "' --goal 'Robot.Through'")
+                .exit_code,
+            until);
+  // Another safety constraint, decided both ways.
+  const std::string passing = write_temp("passing.mtl", "never_passing: G !{Robot.Passing}\n");
+  auto native = write_temp("passing.q", "control: A[] not Robot.Passing\n");
+  EXPECT_EQ(run_gotiga("synth --platform '" + door + "' --constraints '" + passing + "'").exit_code,
+            run_gotiga("solve '" + door + "' '" + native + "'").exit_code);
+}

@@ -98,7 +98,9 @@ TEST(Composition, InstrumentsEveryPlantEdgeAndTypeChecks) {
   const models::Edge& second = find_edge(arm, mid->id + "_e");
   EXPECT_EQ(second.synchronisation.text, "obs_step!");
   EXPECT_EQ(second.target, "a1");
-  EXPECT_TRUE(second.controllable);
+  // The second half is the environment's, in a committed location: forced,
+  // so neither player can stall the observation (docs/observers.md).
+  EXPECT_FALSE(second.controllable);
   // A plain edge sends obs_step itself and keeps its controllability.
   const models::Edge& plain = find_edge(arm, "ae1");
   EXPECT_EQ(plain.guard.text, "obs_turn == 0 && (c >= 1)");

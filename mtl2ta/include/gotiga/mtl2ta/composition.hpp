@@ -5,7 +5,8 @@
 //  - an edge without synchronisation gets `obs_step!` and the update `obs_turn = 1`;
 //  - an edge that already synchronises and sends (`c!`) is split: it gets
 //    `obs_turn = 1` and ends in a fresh committed location, whose one
-//    controllable edge sends `obs_step!` and goes on to the original target;
+//    edge (uncontrollable: forced, nobody can stall it) sends `obs_step!`
+//    and goes on to the original target;
 //    receiving edges (`c?`) only get the guard;
 //  - location atoms `{P.l}` (UPPAAL forbids location references in guards)
 //    become a global `bool obs_at_P_l`, kept up to date by P's edges;
