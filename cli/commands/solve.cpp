@@ -13,7 +13,9 @@
 #include "gotiga/cli/command.hpp"
 #include "gotiga/cli/logging.hpp"
 #include "gotiga/cli/model_input.hpp"
+#include "gotiga/exporters/uppaal_xml.hpp"
 #include "gotiga/solver/checker/model_checker.hpp"
+#include "gotiga/solver/game/controller.hpp"
 #include "gotiga/solver/game/game_solver.hpp"
 #include "gotiga/solver/game/strategy.hpp"
 
@@ -35,7 +37,81 @@ struct Answer {
   std::size_t states = 0;
   double seconds = 0;
   std::string strategy_text, strategy_json;
+  // Controller export and re-verification (--controller / --recheck).
+  std::string controller_status;  // "", "passed", "failed", "limit", "refused", "none" (game lost)
+  std::string controller_message;
+  std::string controller_json;  // the "recheck" JSON object
 };
+
+struct ControllerRequest {
+  bool recheck = false;
+  std::string file;  // write the closed loop here (after a passed recheck)
+  exporters::Profile profile = exporters::Profile::uppaal5;
+};
+
+// Builds the closed loop, re-verifies it and writes it if asked.
+void export_controller(solver::ZoneGraph& graph, const game::GameResult& result,
+                       const game::Strategy& strategy, const game::Objective& objective,
+                       const ControllerRequest& request, std::size_t max_states, Answer& answer) {
+  if (!result.winning) {
+    answer.controller_status = "none";
+    answer.controller_message = "no controller: the controller cannot win this game";
+    return;
+  }
+  game::ClosedLoop loop;
+  try {
+    loop = game::build_controller(graph, result, strategy, objective);
+  } catch (const game::ControllerRefused& e) {
+    answer.controller_status = "refused";
+    answer.controller_message = e.what();
+    return;
+  }
+  game::RecheckOptions options;
+  options.max_states = max_states;
+  const game::RecheckResult r = game::recheck(loop, options);
+  answer.controller_status = r.passed()                                               ? "passed"
+                             : r.status == game::RecheckResult::Status::limit_reached ? "limit"
+                                                                                      : "failed";
+  std::ostringstream text, json;
+  json << "{\"status\": " << json_quote(answer.controller_status) << ", \"seconds\": " << r.seconds
+       << ", \"controller_locations\": " << loop.controller_locations
+       << ", \"controller_edges\": " << loop.controller_edges
+       << ", \"plant_edge_copies\": " << loop.plant_edge_copies;
+  if (!r.reason.empty()) json << ", \"reason\": " << json_quote(r.reason);
+  if (!r.trace.empty()) json << ", \"trace\": " << json_quote(r.trace);
+  json << ", \"checks\": [";
+  for (std::size_t k = 0; k < r.checks.size(); ++k) {
+    const auto& c = r.checks[k];
+    json << (k ? ", " : "") << "{\"meaning\": " << json_quote(c.query.meaning)
+         << ", \"query\": " << json_quote(c.query.formula) << ", \"verdict\": " << json_quote(c.verdict)
+         << ", \"states\": " << c.states << ", \"seconds\": " << c.seconds << "}";
+  }
+  json << "]";
+  if (r.passed()) {
+    text << "Re-verification: passed (closed loop plant || " << loop.controller << ": ";
+    for (std::size_t k = 0; k < r.checks.size(); ++k) text << (k ? "; " : "") << r.checks[k].query.meaning;
+    text << ")";
+    if (!request.file.empty()) {
+      models::Diagnostics diagnostics;
+      exporters::ExportOptions export_options;
+      export_options.profile = request.profile;
+      exporters::write_uppaal_xml(request.file, loop.network, export_options, diagnostics);
+      for (const auto& d : diagnostics.all()) spdlog::debug("{}", d.format());
+      text << "\nController written to " << request.file << " (" << loop.controller_locations
+           << " controller locations, " << loop.controller_edges << " controller edges, "
+           << loop.plant_edge_copies << " guarded copies of controllable plant edges)";
+      json << ", \"file\": " << json_quote(request.file);
+    }
+  } else if (r.status == game::RecheckResult::Status::limit_reached) {
+    text << "Re-verification: UNDECIDED: " << r.reason;
+  } else {
+    text << "Re-verification: FAILED: " << r.reason;
+    if (!r.trace.empty()) text << "\n" << r.trace;
+  }
+  json << "}";
+  answer.controller_message = text.str();
+  answer.controller_json = json.str();
+}
 
 game::SolverOptions solver_options(const po::variables_map& vm) {
   game::SolverOptions options;
@@ -62,7 +138,8 @@ game::SolverOptions solver_options(const po::variables_map& vm) {
 }
 
 Answer solve_control(const lang::CheckedSystem& system, const lang::CheckedQuery& query,
-                     game::SolverOptions options, const std::string& strategy_format, bool auto_priority) {
+                     game::SolverOptions options, const std::string& strategy_format, bool auto_priority,
+                     const ControllerRequest& controller) {
   Answer answer;
   answer.query = &query;
   const auto start = std::chrono::steady_clock::now();
@@ -85,11 +162,13 @@ Answer solve_control(const lang::CheckedSystem& system, const lang::CheckedQuery
   if (options.progress) std::cerr << "\r" << std::string(60, ' ') << "\r" << std::flush;
   answer.status = result.winning ? "satisfied" : "not_satisfied";
   answer.states = result.states;
-  if (!strategy_format.empty()) {
+  if (!strategy_format.empty() || controller.recheck) {
     game::Strategy strategy = game::extract_strategy(graph, result);
     if (strategy_format == "text") answer.strategy_text = game::strategy_text(graph, strategy);
     if (strategy_format == "dot") answer.strategy_text = game::strategy_dot(graph, strategy);
-    answer.strategy_json = game::strategy_json(graph, strategy);
+    if (!strategy_format.empty()) answer.strategy_json = game::strategy_json(graph, strategy);
+    if (controller.recheck)
+      export_controller(graph, result, strategy, objective, controller, options.max_states, answer);
   }
   answer.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return answer;
@@ -130,11 +209,23 @@ int run_solve(const po::variables_map& vm) {
   if (json && strategy_format == "text") strategy_format = "json";
   game::SolverOptions options = solver_options(vm);
   const bool auto_priority = vm["priority"].as<std::string>() == "auto";
+  ControllerRequest controller;
+  if (vm.count("controller")) controller.file = vm["controller"].as<std::string>();
+  controller.recheck = vm.count("recheck") > 0 || !controller.file.empty();
+  controller.profile = exporters::parse_profile(vm["controller-profile"].as<std::string>());
 
   auto model = load_checked_model(model_path, query_path);
   std::optional<int> number;
   if (vm.count("query")) number = vm["query"].as<int>();
   auto selected = select_queries(*model, number, model_path);
+  if (!controller.file.empty()) {
+    std::size_t control = 0;
+    for (const auto* q : selected) control += is_control(q->kind) ? 1 : 0;
+    if (control != 1)
+      throw models::InputError(
+          {}, "--controller writes one controller: select one control: query with --query N (" +
+                  std::to_string(control) + " selected)");
+  }
 
   bool restrictions_checked = false;
   std::vector<Answer> answers;
@@ -148,7 +239,7 @@ int run_solve(const po::variables_map& vm) {
           game::check_game_restrictions(model->system);
           restrictions_checked = true;
         }
-        answer = solve_control(model->system, *q, options, strategy_format, auto_priority);
+        answer = solve_control(model->system, *q, options, strategy_format, auto_priority, controller);
       } else if (q->kind == lang::QueryKind::unsupported) {
         answer.status = "refused";
         answer.message = q->refusal;
@@ -178,7 +269,12 @@ int run_solve(const po::variables_map& vm) {
         std::cout << answer.strategy_text << "\n";
       else if (strategy_format == "json" && !answer.strategy_json.empty())
         std::cout << answer.strategy_json;
+      if (!answer.controller_message.empty() && answer.controller_status != "refused")
+        out << answer.controller_message << "\n";
     }
+    if (answer.controller_status == "refused") std::cerr << "error: " << answer.controller_message << "\n";
+    if (answer.controller_status == "failed")
+      std::cerr << "error: internal error: the strategy's controller fails its re-verification\n";
     if (answer.status == "refused") std::cerr << "error: " << answer.message << "\n";
     answers.push_back(std::move(answer));
   }
@@ -186,8 +282,9 @@ int run_solve(const po::variables_map& vm) {
   bool any_false = false, any_limit = false, any_refused = false;
   for (const auto& a : answers) {
     any_false |= a.status == "not_satisfied";
-    any_limit |= a.status == "limit";
-    any_refused |= a.status == "refused";
+    // A controller that fails its recheck is an internal error (exit 3).
+    any_limit |= a.status == "limit" || a.controller_status == "failed" || a.controller_status == "limit";
+    any_refused |= a.status == "refused" || a.controller_status == "refused";
   }
   const int code = any_limit     ? exit_internal
                    : any_refused ? exit_bad_input
@@ -204,6 +301,11 @@ int run_solve(const po::variables_map& vm) {
                 << ", \"seconds\": " << a.seconds;
       if (!a.message.empty()) std::cout << ", \"message\": " << json_quote(a.message);
       if (!a.strategy_json.empty()) std::cout << ",\n     \"strategy\": " << a.strategy_json;
+      if (!a.controller_json.empty())
+        std::cout << ",\n     \"recheck\": " << a.controller_json;
+      else if (!a.controller_status.empty())
+        std::cout << ",\n     \"recheck\": {\"status\": " << json_quote(a.controller_status)
+                  << ", \"reason\": " << json_quote(a.controller_message) << "}";
       std::cout << "}" << (k + 1 < answers.size() ? ",\n" : "\n");
     }
     std::cout << "  ],\n  \"exit_code\": " << code << "\n}\n";
@@ -214,7 +316,7 @@ int run_solve(const po::variables_map& vm) {
 const CommandRegistrar registrar{Command{
     "solve", "solve the control: queries of a UPPAAL-TIGA model (timed games) and print strategies",
     "gotiga solve MODEL.xml [QUERIES.q] [--query N] [--strategy text|json|dot] [--algorithm otf|backward] "
-    "[--json]",
+    "[--recheck] [--controller CTRL.xml] [--json]",
     [](po::options_description& options, po::positional_options_description& positional) {
       options.add_options()("model", po::value<std::string>()->required(),
                             "the model (UPPAAL XML, any version)")(
@@ -223,6 +325,14 @@ const CommandRegistrar registrar{Command{
           ".q)")("query", po::value<int>(), "solve only query number N (numbered from 1 as in the input)")(
           "strategy", po::value<std::string>(),
           "print the strategy (the environment's counter-strategy if the game is lost): text, json or dot")(
+          "recheck",
+          "build the controller automaton of a won game and re-verify plant || controller with the model "
+          "checker against the objective (docs/controller.md); a failed re-verification is exit 3")(
+          "controller", po::value<std::string>(),
+          "write the closed loop (plant, instrumented, || Controller) as UPPAAL XML to FILE; implies "
+          "--recheck and writes only if it passes; needs one control: query (--query N)")(
+          "controller-profile", po::value<std::string>()->default_value("uppaal5"),
+          "XML profile of --controller: uppaal5, uppaal4 or tiga017")(
           "algorithm", po::value<std::string>()->default_value("otf"),
           "otf (on-the-fly, stops as soon as the initial state is decided) or backward (naive fixed point)")(
           "order", po::value<std::string>()->default_value("bfs"), "forward search order: bfs or dfs")(

@@ -1,0 +1,214 @@
+// Controllers exported as closed loops (plant ∥ Controller) and re-verified
+// with the model checker: every won control: query of the TIGA corpus and of
+// hundreds of random games, with both algorithms; and mutated strategies,
+// which must fail the recheck (docs/controller.md).
+
+#include "gotiga/solver/game/controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+
+#include "gotiga/exporters/uppaal_xml.hpp"
+#include "random_game_support.hpp"
+
+using namespace gotiga;
+using namespace gotiga::testing;
+namespace game = solver::game;
+
+namespace {
+
+struct Outcome {
+  bool won = false;
+  bool refused = false;
+  std::string refusal;
+  game::RecheckResult recheck;
+};
+
+Outcome export_and_recheck(const LoadedModel& m, std::size_t k, game::Algorithm algorithm,
+                           const std::function<void(game::Strategy&)>& mutate = {},
+                           std::size_t max_states = 0) {
+  Outcome out;
+  auto g = solve_game(m, k, algorithm);
+  out.won = g.result.winning;
+  if (!out.won) return out;
+  game::Strategy strategy = game::extract_strategy(*g.graph, g.result);
+  if (mutate) mutate(strategy);
+  try {
+    game::ClosedLoop loop =
+        game::build_controller(*g.graph, g.result, strategy, game::objective_of(m.queries[k]));
+    if (const char* dump = std::getenv("GOTIGA_DUMP_LOOP")) {  // debugging aid
+      models::Diagnostics d;
+      std::ofstream(dump) << exporters::to_uppaal_xml(loop.network, {}, d);
+    }
+    game::RecheckOptions options;
+    options.max_states = max_states;
+    out.recheck = game::recheck(loop, options);
+  } catch (const game::ControllerRefused& e) {
+    out.refused = true;
+    out.refusal = e.what();
+  }
+  return out;
+}
+
+const char* name_of(game::Algorithm a) {
+  return a == game::Algorithm::on_the_fly ? "otf" : "backward";
+}
+
+// Every query documented as satisfied must be won and its controller pass.
+void expect_corpus_controllers_pass(const std::string& name) {
+  auto m = load_file(corpus_path("tiga/" + name + ".xml"), corpus_path("tiga/" + name + ".q"));
+  ASSERT_FALSE(m->diagnostics.has_errors()) << diagnostics_text(m->diagnostics);
+  std::size_t won = 0, documented = 0;
+  for (std::size_t k = 0; k < m->queries.size(); ++k) {
+    if (!is_control_query(m->queries[k])) continue;
+    const auto& q = m->queries[k];
+    const std::string comment = q.document ? q.document->comment.text : q.comment;
+    if (comment.find("NOT satisfied") == std::string::npos) ++documented;
+    for (auto algorithm : {game::Algorithm::on_the_fly, game::Algorithm::backward}) {
+      Outcome o = export_and_recheck(*m, k, algorithm);
+      if (!o.won) continue;
+      if (algorithm == game::Algorithm::on_the_fly) ++won;
+      EXPECT_FALSE(o.refused) << name << " (" << name_of(algorithm) << "): " << m->queries[k].formula << ": "
+                              << o.refusal;
+      if (o.refused) continue;
+      EXPECT_TRUE(o.recheck.passed()) << name << " (" << name_of(algorithm) << "): " << m->queries[k].formula
+                                      << ": " << o.recheck.reason << "\n"
+                                      << o.recheck.trace.substr(0, 3000);
+    }
+  }
+  EXPECT_EQ(won, documented) << name;
+}
+
+}  // namespace
+
+TEST(ControllerCorpus, Concur05) {
+  expect_corpus_controllers_pass("concur05");
+}
+TEST(ControllerCorpus, Toy11) {
+  expect_corpus_controllers_pass("toy11");
+}
+TEST(ControllerCorpus, Toy18) {
+  expect_corpus_controllers_pass("toy18");
+}
+TEST(ControllerCorpus, Rescue01) {
+  expect_corpus_controllers_pass("rescue01");
+}
+TEST(ControllerCorpus, ProdcellControlDet) {
+  expect_corpus_controllers_pass("prodcell-control-det");
+}
+TEST(ControllerCorpus, BoxesControlCav07) {
+  expect_corpus_controllers_pass("boxescontrol-cav07");
+}
+
+TEST(ControllerRandomGames, EveryWonStrategyPassesTheRecheck) {
+  std::mt19937 rng(20261214);
+  int won = 0, passed = 0, undecided = 0;
+  for (int g = 0; g < 200; ++g) {
+    std::string xml;
+    auto m = random_game(rng, xml);
+    ASSERT_FALSE(m->diagnostics.has_errors()) << diagnostics_text(m->diagnostics);
+    for (std::size_t k = 0; k < m->queries.size(); ++k) {
+      for (auto algorithm : {game::Algorithm::on_the_fly, game::Algorithm::backward}) {
+        Outcome o = export_and_recheck(*m, k, algorithm, {}, 20000);
+        if (!o.won) continue;
+        ++won;
+        const std::string where =
+            "game " + std::to_string(g) + " (" + name_of(algorithm) + "), " + m->queries[k].formula + ": ";
+        if (o.refused) {
+          ADD_FAILURE() << where << o.refusal << "\n" << xml;
+        } else if (o.recheck.passed()) {
+          ++passed;
+        } else if (o.recheck.status == game::RecheckResult::Status::limit_reached) {
+          // A strategy that separates valuations by a clock difference gives
+          // the closed loop a diagonal guard; the checker then runs without
+          // extrapolation and may not terminate on unbounded clocks.
+          ++undecided;
+        } else {
+          ADD_FAILURE() << where << o.recheck.reason << "\n"
+                        << o.recheck.trace.substr(0, 3000) << "\n"
+                        << xml;
+        }
+      }
+    }
+  }
+  EXPECT_GT(won, 300);
+  EXPECT_EQ(passed + undecided, won);
+  EXPECT_LT(undecided * 20, won);  // undecided rechecks stay rare (under 5%)
+  RecordProperty("won", won);
+  RecordProperty("undecided", undecided);
+  std::printf("random games: %d won strategies, %d rechecks passed, %d undecided\n", won, passed, undecided);
+}
+
+namespace {
+
+// concur05's `control: A<> Main.goal` (query 1) with a mutated strategy.
+game::RecheckResult mutated_concur05(std::size_t query, const std::function<void(game::Strategy&)>& mutate,
+                                     bool* refused = nullptr) {
+  auto m = load_file(corpus_path("tiga/concur05.xml"), corpus_path("tiga/concur05.q"));
+  EXPECT_FALSE(m->diagnostics.has_errors());
+  Outcome o = export_and_recheck(*m, query, game::Algorithm::on_the_fly, mutate);
+  EXPECT_TRUE(o.won);
+  if (refused) *refused = o.refused;
+  EXPECT_FALSE(o.refused) << o.refusal;
+  return o.recheck;
+}
+
+}  // namespace
+
+// A controller that never takes L0->L1 (its rule removed): the closed loop
+// waits at x == 1 with nothing to do, and the recheck says so.
+TEST(ControllerMutation, RemovedTakeRuleFailsTheRecheck) {
+  auto r = mutated_concur05(0, [](game::Strategy& s) {
+    for (auto& state : s.states)
+      std::erase_if(state.rules, [](const game::StrategyRule& rule) { return rule.transition.has_value(); });
+  });
+  EXPECT_EQ(r.status, game::RecheckResult::Status::failed);
+  EXPECT_FALSE(r.reason.empty());
+}
+
+// A wait zone widened to every valuation: the controller may wait forever.
+TEST(ControllerMutation, WidenedWaitZoneFailsTheRecheck) {
+  auto r = mutated_concur05(0, [](game::Strategy& s) {
+    for (auto& state : s.states) {
+      std::erase_if(state.rules, [](const game::StrategyRule& rule) { return rule.transition.has_value(); });
+      for (auto& rule : state.rules) rule.zone = zones::Federation::universal(rule.zone.dimension());
+    }
+  });
+  EXPECT_EQ(r.status, game::RecheckResult::Status::failed);
+  EXPECT_NE(r.reason.find("A<>"), std::string::npos) << r.reason;
+}
+
+// A take zone widened to where the move is not enabled: the controller
+// would stop time with nothing to do.
+TEST(ControllerMutation, WidenedTakeZoneFailsTheRecheck) {
+  auto r = mutated_concur05(0, [](game::Strategy& s) {
+    for (auto& state : s.states)
+      for (auto& rule : state.rules)
+        if (rule.transition) rule.zone = zones::Federation::universal(rule.zone.dimension());
+  });
+  EXPECT_EQ(r.status, game::RecheckResult::Status::failed);
+  EXPECT_FALSE(r.trace.empty());
+}
+
+// Safety (`control: A[] not Main.L4`, query 2): allowing every controllable
+// move everywhere lets the plant reach L4.
+TEST(ControllerMutation, PermissiveSafetyWithEveryMoveFailsTheRecheck) {
+  auto m = load_file(corpus_path("tiga/concur05.xml"), corpus_path("tiga/concur05.q"));
+  auto g = solve_game(*m, 1);
+  ASSERT_TRUE(g.result.winning);
+  game::Strategy strategy = game::extract_strategy(*g.graph, g.result);
+  const auto universal = zones::Federation::universal(g.graph->dimension());
+  for (auto& state : strategy.states) {
+    const auto& transitions = g.graph->transitions(state.discrete);
+    for (std::uint32_t t = 0; t < transitions.size(); ++t)
+      if (transitions[t].controllable) state.rules.push_back({universal, t});
+    for (auto& rule : state.rules)
+      if (!rule.transition) rule.zone = universal;
+  }
+  auto loop = game::build_controller(*g.graph, g.result, strategy, game::objective_of(m->queries[1]));
+  auto r = game::recheck(loop);
+  EXPECT_EQ(r.status, game::RecheckResult::Status::failed) << r.reason;
+}
