@@ -6,6 +6,7 @@
 #include "gotiga/solver/game/controller.hpp"
 
 #include <gtest/gtest.h>
+#include <libxml/parser.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -211,4 +212,39 @@ TEST(ControllerMutation, PermissiveSafetyWithEveryMoveFailsTheRecheck) {
   auto loop = game::build_controller(*g.graph, g.result, strategy, game::objective_of(m->queries[1]));
   auto r = game::recheck(loop);
   EXPECT_EQ(r.status, game::RecheckResult::Status::failed) << r.reason;
+}
+
+// Exported controllers are well-formed XML (libxml2), re-import with our
+// importer in every profile, type-check, and pass the recheck as re-imported.
+TEST(ControllerExport, ClosedLoopsRoundTripThroughUppaalXml) {
+  for (const std::string name : {"concur05", "boxescontrol-cav07", "prodcell-control-det"}) {
+    auto m = load_file(corpus_path("tiga/" + name + ".xml"), corpus_path("tiga/" + name + ".q"));
+    ASSERT_FALSE(m->diagnostics.has_errors());
+    std::size_t k = 0;
+    while (k < m->queries.size() && !is_control_query(m->queries[k])) ++k;
+    ASSERT_LT(k, m->queries.size());
+    auto g = solve_game(*m, k);
+    ASSERT_TRUE(g.result.winning) << name;
+    auto strategy = game::extract_strategy(*g.graph, g.result);
+    const game::ClosedLoop loop =
+        game::build_controller(*g.graph, g.result, strategy, game::objective_of(m->queries[k]));
+    for (const char* profile : {"uppaal5", "uppaal4", "tiga017"}) {
+      models::Diagnostics d;
+      exporters::ExportOptions options;
+      options.profile = exporters::parse_profile(profile);
+      const std::string xml = exporters::to_uppaal_xml(loop.network, options, d);
+      ASSERT_FALSE(d.has_errors()) << name << " " << profile << ": " << diagnostics_text(d);
+      xmlDocPtr doc = xmlReadMemory(xml.data(), static_cast<int>(xml.size()), "closed-loop.xml", nullptr,
+                                    XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
+      EXPECT_NE(doc, nullptr) << name << " " << profile << ": not well-formed XML";
+      if (doc) xmlFreeDoc(doc);
+      models::Diagnostics imported;
+      game::ClosedLoop again = loop;
+      again.network = importers::read_uppaal_xml(xml, "closed-loop.xml", imported);
+      ASSERT_FALSE(imported.has_errors()) << name << " " << profile << ": " << diagnostics_text(imported);
+      EXPECT_EQ(again.network.queries.size(), loop.network.queries.size());
+      const auto r = game::recheck(again);
+      EXPECT_TRUE(r.passed()) << name << " " << profile << ": " << r.reason;
+    }
+  }
 }
