@@ -12,10 +12,6 @@
 #   TACOS_THREADS=single   or `multi` (TACoS's default thread pool)
 #   TACOS_RUNS=3           TACoS runs per problem (its time depends on heap layout, see below)
 #   RAILROADS="2;3;2 2"    railroad instances: distances per crossing, `;` between instances
-#   GOTIGA_OBSERVERS=uncontrollable
-#                          solve `gotiga synth -o`'s game with `gotiga solve` after making the
-#                          observers' zero-time bookkeeping edges uncontrollable (README.md,
-#                          "Known issue"); default `synth`: run `gotiga synth` as it is
 #
 # The script never builds TACoS.
 set -euo pipefail
@@ -26,7 +22,6 @@ tacos="${TACOS_BIN:-/work/tacos-build/src/app/tacos}"
 timeout_s="${TACOS_TIMEOUT:-600}"
 threads="${TACOS_THREADS:-single}"
 railroads="${RAILROADS:-1;2;4;8;1 1;2 2;2 4;4 4}"
-observers="${GOTIGA_OBSERVERS:-synth}"
 
 [ -x "$gotiga" ] || { echo "run-tacos.sh: no gotiga binary at $gotiga (pass it as the first argument)" >&2; exit 2; }
 [ -x "$tacos" ] || { echo "run-tacos.sh: no TACoS binary at $tacos (set TACOS_BIN; see bench/tacos/README.md)" >&2; exit 2; }
@@ -70,7 +65,7 @@ ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (b < 0.01) b = 0.01; r = a / b; pr
 runs="${TACOS_RUNS:-3}"
 
 echo "TACoS: $tacos ($threads-threaded, $runs runs per problem, timeout ${timeout_s}s)"
-echo "gotiga: $gotiga (observers: $observers)"
+echo "gotiga: $gotiga"
 printf "%-20s | %-10s %-15s %-13s | %-10s %7s %6s | %-13s %s\n" \
   "problem" "TACoS" "CPU s (min-max)" "MB (min-max)" "gotiga" "CPU s" "MB" "CPU ratio" "mem ratio"
 compare() {  # label dir
@@ -92,15 +87,8 @@ compare() {  # label dir
     [ "$tv" = timeout ] && break  # a second timeout says nothing new
   done
   tv=$verdicts
-  if [ "$observers" = uncontrollable ]; then
-    "$gotiga" synth --platform "$dir/platform.xml" --constraints "$dir/constraints.mtl" -o "$work/game.xml" \
-      >/dev/null 2>&1 || true
-    python3 "$here/uncontrollable_observers.py" "$work/game.xml" "$work/game-u.xml"
-    read -r gc gm grc <<<"$(run_timed "$work/gotiga.log" "$gotiga" solve "$work/game-u.xml")"
-  else
-    read -r gc gm grc <<<"$(run_timed "$work/gotiga.log" "$gotiga" synth --platform "$dir/platform.xml" \
-      --constraints "$dir/constraints.mtl")"
-  fi
+  read -r gc gm grc <<<"$(run_timed "$work/gotiga.log" "$gotiga" synth --platform "$dir/platform.xml" \
+    --constraints "$dir/constraints.mtl")"
   gv=$(gotiga_verdict "$grc")
   local mark=""
   [ "$tv" = "$gv" ] || mark="  <-- verdicts differ"
