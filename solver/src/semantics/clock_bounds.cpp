@@ -3,17 +3,23 @@
 #include <algorithm>
 
 #include "gotiga/solver/zones/bound.hpp"
+#include "gotiga/solver/zones/dbm.hpp"
 
 namespace gotiga::solver {
 
 namespace lang = models::language;
 
+namespace {
+constexpr std::int32_t minus_infinity = zones::DBM::minus_infinity_bound;
+}  // namespace
+
 ClockBoundsAnalysis::ClockBoundsAnalysis(const lang::CheckedSystem& system, std::uint32_t dimension)
     : system_(system),
       dimension_(dimension),
-      lower_(dimension, 0),
-      upper_(dimension, 0),
-      mentioned_(dimension) {}
+      lower_(dimension, minus_infinity),
+      upper_(dimension, minus_infinity) {
+  if (dimension > 0) lower_[0] = upper_[0] = 0;
+}
 
 namespace {
 struct Interval {
@@ -105,51 +111,13 @@ std::optional<std::int64_t> ClockBoundsAnalysis::magnitude(const lang::Expressio
 }
 
 void ClockBoundsAnalysis::raise(std::vector<std::int32_t>& v, std::optional<std::int32_t> clock,
-                                std::int64_t c) {
-  const std::int32_t value = static_cast<std::int32_t>(std::min<std::int64_t>(c, zones::Bound::max_constant));
+                                std::int32_t c) const {
   if (clock) {
-    if (*clock > 0 && static_cast<std::uint32_t>(*clock) < dimension_) {
-      v[static_cast<std::size_t>(*clock)] = std::max(v[static_cast<std::size_t>(*clock)], value);
-      mentioned_[static_cast<std::size_t>(*clock)] = true;
-    }
+    if (*clock > 0 && static_cast<std::uint32_t>(*clock) < dimension_)
+      v[static_cast<std::size_t>(*clock)] = std::max(v[static_cast<std::size_t>(*clock)], c);
     return;
   }
-  for (std::size_t k = 1; k < v.size(); ++k) {
-    v[k] = std::max(v[k], value);
-    mentioned_[k] = true;
-  }  // unknown clock: all of them
-}
-
-void ClockBoundsAnalysis::add(const lang::Constraint& constraint, bool both_ways) {
-  for (const auto& node : constraint.nodes) {
-    if (node.kind != lang::ConstraintNode::Kind::clock) continue;
-    const auto& cc = node.clock;
-    std::optional<std::int32_t> i, j;
-    if (cc.left.constant) i = static_cast<std::int32_t>(*cc.left.constant);
-    if (cc.right.constant) j = static_cast<std::int32_t>(*cc.right.constant);
-    const bool i_zero = i && *i == 0, j_zero = j && *j == 0;
-    if (!i_zero && !j_zero) diagonal_ = true;
-    const std::int64_t c = magnitude(cc.bound).value_or(zones::Bound::max_constant);
-    // x_i - x_j ≺ c: an upper bound of x_i when j is the reference clock, a
-    // lower bound of x_j when i is.
-    if (!i_zero) {
-      raise(upper_, i, c);
-      if (both_ways) raise(lower_, i, c);
-    }
-    if (!j_zero) {
-      raise(lower_, j, c);
-      if (both_ways) raise(upper_, j, c);
-    }
-  }
-}
-
-void ClockBoundsAnalysis::add_reset(const lang::UpdateStep& step) {
-  std::optional<std::int32_t> clock;
-  if (step.clock.constant) clock = static_cast<std::int32_t>(*step.clock.constant);
-  const std::int64_t c = magnitude(step.value).value_or(zones::Bound::max_constant);
-  if (c == 0) return;
-  raise(lower_, clock, c);
-  raise(upper_, clock, c);
+  for (std::size_t k = 1; k < v.size(); ++k) v[k] = std::max(v[k], c);  // unknown clock: all of them
 }
 
 namespace {
@@ -157,143 +125,152 @@ std::optional<std::int32_t> constant_clock(const lang::Expression& e) {
   if (e.constant) return static_cast<std::int32_t>(*e.constant);
   return std::nullopt;
 }
+std::int32_t clamp_constant(std::int64_t c) {
+  return static_cast<std::int32_t>(std::min<std::int64_t>(c, zones::Bound::max_constant));
+}
 }  // namespace
+
+void ClockBoundsAnalysis::for_each_bound(
+    const lang::Constraint& constraint, bool both_ways,
+    const std::function<void(std::optional<std::int32_t>, bool, std::int32_t)>& f) {
+  for (const auto& node : constraint.nodes) {
+    if (node.kind != lang::ConstraintNode::Kind::clock) continue;
+    const auto& cc = node.clock;
+    const auto i = constant_clock(cc.left), j = constant_clock(cc.right);
+    const bool i_zero = i && *i == 0, j_zero = j && *j == 0;
+    if (!i_zero && !j_zero) diagonal_ = true;
+    const std::int32_t c = clamp_constant(magnitude(cc.bound).value_or(zones::Bound::max_constant));
+    // x_i - x_j ≺ c: an upper bound of x_i when j is the reference clock, a
+    // lower bound of x_j when i is.
+    if (!i_zero) {
+      f(i, false, c);
+      if (both_ways) f(i, true, c);
+    }
+    if (!j_zero) {
+      f(j, true, c);
+      if (both_ways) f(j, false, c);
+    }
+  }
+}
+
+void ClockBoundsAnalysis::add(const lang::Constraint& constraint, bool both_ways) {
+  for_each_bound(constraint, both_ways,
+                 [&](std::optional<std::int32_t> clock, bool is_lower, std::int32_t c) {
+                   raise(is_lower ? lower_ : upper_, clock, c);
+                 });
+}
+
+void ClockBoundsAnalysis::add_reset(const lang::UpdateStep& step) {
+  const std::int64_t c = magnitude(step.value).value_or(zones::Bound::max_constant);
+  if (c == 0) return;
+  raise(lower_, constant_clock(step.clock), clamp_constant(c));
+  raise(upper_, constant_clock(step.clock), clamp_constant(c));
+}
 
 void ClockBoundsAnalysis::compute_local(const std::vector<const lang::Constraint*>& extra) {
   const std::size_t dim = dimension_;
-  owner_.assign(dim, -1);
-  for (std::size_t k = 1; k < dim && k < system_.clocks.size(); ++k) owner_[k] = system_.clocks[k].process;
-  // A clock tested or reset outside its owner (or through a computed index) is global.
-  bool computed_index = false;
-  auto note = [&](std::optional<std::int32_t> clock, std::int32_t process) {
-    if (!clock) {
-      computed_index = true;
-      return;
-    }
-    if (*clock > 0 && static_cast<std::size_t>(*clock) < dim &&
-        owner_[static_cast<std::size_t>(*clock)] != process)
-      owner_[static_cast<std::size_t>(*clock)] = -1;
-  };
-  for (std::size_t p = 0; p < system_.processes.size(); ++p) {
+  extra_lower_.assign(dim, minus_infinity);
+  extra_upper_.assign(dim, minus_infinity);
+  for (const auto* c : extra)
+    if (c)
+      for_each_bound(*c, true, [&](std::optional<std::int32_t> clock, bool is_lower, std::int32_t value) {
+        raise(is_lower ? extra_lower_ : extra_upper_, clock, value);
+      });
+  const std::size_t processes = system_.processes.size();
+  local_lower_.assign(processes, {});
+  local_upper_.assign(processes, {});
+  relevant_.assign(dim, {});
+  for (std::size_t p = 0; p < processes; ++p) {
     const auto& proc = system_.processes[p];
-    const auto pi = static_cast<std::int32_t>(p);
-    auto note_constraint = [&](const lang::Constraint& c) {
-      for (const auto& n : c.nodes) {
-        if (n.kind != lang::ConstraintNode::Kind::clock) continue;
-        note(constant_clock(n.clock.left), pi);
-        note(constant_clock(n.clock.right), pi);
-      }
-    };
-    for (const auto& l : proc.locations) note_constraint(l.invariant);
-    for (const auto& e : proc.edges) {
-      note_constraint(e.guard);
-      for (const auto& step : e.update.steps)
-        if (step.kind == lang::UpdateStep::Kind::clock_reset) note(constant_clock(step.clock), pi);
-    }
-  }
-  if (computed_index) return;  // keep the global bounds only
-  extra_.assign(dim, 0);
-  std::vector<bool> extra_mentioned(dim, false);
-  {
-    ClockBoundsAnalysis q(system_, dimension_);
-    for (const auto* c : extra)
-      if (c) q.add(*c, true);
-    for (std::size_t k = 0; k < dim; ++k) extra_[k] = std::max(q.lower_[k], q.upper_[k]);
-    extra_mentioned = q.mentioned_;
-  }
-  local_active_.assign(system_.processes.size(), {});
-  local_lower_.assign(system_.processes.size(), {});
-  local_upper_.assign(system_.processes.size(), {});
-  for (std::size_t p = 0; p < system_.processes.size(); ++p) {
-    const auto& proc = system_.processes[p];
+    const std::size_t locations = proc.locations.size();
     auto& lo = local_lower_[p];
     auto& up = local_upper_[p];
-    auto& act = local_active_[p];
-    lo.assign(proc.locations.size() * dim, 0);
-    up.assign(proc.locations.size() * dim, 0);
-    act.assign(proc.locations.size() * dim, 0);
+    lo.assign(locations * dim, minus_infinity);
+    up.assign(locations * dim, minus_infinity);
     auto add_at = [&](std::size_t location, const lang::Constraint& c, bool both_ways) {
-      ClockBoundsAnalysis one(system_, dimension_);
-      one.add(c, both_ways);
-      for (std::size_t k = 1; k < dim; ++k) {
-        if (owner_[k] != static_cast<std::int32_t>(p)) continue;
-        lo[location * dim + k] = std::max(lo[location * dim + k], one.lower_[k]);
-        up[location * dim + k] = std::max(up[location * dim + k], one.upper_[k]);
-        if (one.mentioned_[k]) act[location * dim + k] = 1;
-      }
+      for_each_bound(c, both_ways, [&](std::optional<std::int32_t> clock, bool is_lower, std::int32_t value) {
+        auto& v = is_lower ? lo : up;
+        for (std::size_t k = 1; k < dim; ++k)
+          if (!clock || static_cast<std::size_t>(*clock) == k)
+            v[location * dim + k] = std::max(v[location * dim + k], value);
+      });
     };
-    for (std::size_t l = 0; l < proc.locations.size(); ++l) add_at(l, proc.locations[l].invariant, false);
-    for (const auto& e : proc.edges) {
-      add_at(static_cast<std::size_t>(e.source), e.guard,
-             e.sync.direction == lang::Synchronisation::Direction::receive);
-      for (const auto& step : e.update.steps) {
+    for (std::size_t l = 0; l < locations; ++l) add_at(l, proc.locations[l].invariant, false);
+    // Per edge: the clocks it resets (with a constant index).
+    std::vector<std::vector<bool>> resets(proc.edges.size(), std::vector<bool>(dim, false));
+    std::vector<std::vector<std::size_t>> incoming(locations);
+    for (std::size_t e = 0; e < proc.edges.size(); ++e) {
+      const auto& edge = proc.edges[e];
+      // A broadcast receiver's guard is also used complemented (receiver not
+      // taking part), which turns upper into lower bounds: count both ways.
+      add_at(static_cast<std::size_t>(edge.source), edge.guard,
+             edge.sync.direction == lang::Synchronisation::Direction::receive);
+      incoming[static_cast<std::size_t>(edge.target)].push_back(e);
+      for (const auto& step : edge.update.steps) {
         if (step.kind != lang::UpdateStep::Kind::clock_reset) continue;
         const auto clock = constant_clock(step.clock);
+        if (!clock || *clock <= 0 || static_cast<std::size_t>(*clock) >= dim) continue;
+        const auto k = static_cast<std::size_t>(*clock);
+        resets[e][k] = true;
+        // A reset to a non-zero value: keep that value distinguishable in the target.
         const std::int64_t c = magnitude(step.value).value_or(zones::Bound::max_constant);
-        if (!clock || c == 0 || *clock <= 0 || static_cast<std::size_t>(*clock) >= dim) continue;
-        const std::size_t t = static_cast<std::size_t>(e.target) * dim + static_cast<std::size_t>(*clock);
-        const auto v = static_cast<std::int32_t>(std::min<std::int64_t>(c, zones::Bound::max_constant));
-        lo[t] = std::max(lo[t], v);
-        up[t] = std::max(up[t], v);
-        act[t] = 1;
+        if (c == 0) continue;
+        const std::size_t t = static_cast<std::size_t>(edge.target) * dim + k;
+        lo[t] = std::max(lo[t], clamp_constant(c));
+        up[t] = std::max(up[t], clamp_constant(c));
       }
     }
-    // Propagate backwards along edges that do not reset the clock.
-    bool changed = true;
-    while (changed) {
-      changed = false;
-      for (const auto& e : proc.edges) {
-        std::vector<bool> reset(dim, false);
-        for (const auto& step : e.update.steps)
-          if (step.kind == lang::UpdateStep::Kind::clock_reset) {
-            const auto clock = constant_clock(step.clock);
-            if (clock && *clock > 0 && static_cast<std::size_t>(*clock) < dim)
-              reset[static_cast<std::size_t>(*clock)] = true;
-          }
-        const std::size_t s = static_cast<std::size_t>(e.source) * dim,
-                          t = static_cast<std::size_t>(e.target) * dim;
+    // Least fixpoint: bound(source) >= bound(target) along edges not resetting the clock.
+    std::vector<std::size_t> work;
+    std::vector<bool> queued(locations, true);
+    for (std::size_t l = 0; l < locations; ++l) work.push_back(l);
+    while (!work.empty()) {
+      const std::size_t t = work.back();
+      work.pop_back();
+      queued[t] = false;
+      for (const std::size_t e : incoming[t]) {
+        const std::size_t s = static_cast<std::size_t>(proc.edges[e].source);
+        bool changed = false;
         for (std::size_t k = 1; k < dim; ++k) {
-          if (reset[k] || owner_[k] != static_cast<std::int32_t>(p)) continue;
-          if (lo[t + k] > lo[s + k]) {
-            lo[s + k] = lo[t + k];
+          if (resets[e][k]) continue;
+          if (lo[t * dim + k] > lo[s * dim + k]) {
+            lo[s * dim + k] = lo[t * dim + k];
             changed = true;
           }
-          if (up[t + k] > up[s + k]) {
-            up[s + k] = up[t + k];
-            changed = true;
-          }
-          if (act[t + k] > act[s + k]) {
-            act[s + k] = act[t + k];
+          if (up[t * dim + k] > up[s * dim + k]) {
+            up[s * dim + k] = up[t * dim + k];
             changed = true;
           }
         }
+        if (changed && !queued[s]) {
+          queued[s] = true;
+          work.push_back(s);
+        }
       }
     }
+    for (std::size_t k = 1; k < dim; ++k)
+      for (std::size_t l = 0; l < locations; ++l)
+        if (lo[l * dim + k] != minus_infinity || up[l * dim + k] != minus_infinity) {
+          relevant_[k].push_back(static_cast<std::int32_t>(p));
+          break;
+        }
   }
-  // A clock the query mentions is active everywhere.
-  for (std::size_t p = 0; p < system_.processes.size(); ++p)
-    for (std::size_t at = 0; at < local_active_[p].size(); ++at)
-      if (extra_mentioned[at % dim]) local_active_[p][at] = 1;
   has_local_ = true;
 }
 
 void ClockBoundsAnalysis::local_bounds(const std::int32_t* locations, std::int32_t* lower,
-                                       std::int32_t* upper, std::int32_t* active) const {
+                                       std::int32_t* upper) const {
   const std::size_t dim = dimension_;
   lower[0] = upper[0] = 0;
-  active[0] = 1;
   for (std::size_t k = 1; k < dim; ++k) {
-    const std::int32_t p = owner_[k];
-    if (p < 0) {
-      lower[k] = lower_[k];
-      upper[k] = upper_[k];
-      active[k] = 1;
-      continue;
+    std::int32_t l = extra_lower_[k], u = extra_upper_[k];
+    for (const std::int32_t p : relevant_[k]) {
+      const std::size_t at = static_cast<std::size_t>(locations[p]) * dim + k;
+      l = std::max(l, local_lower_[static_cast<std::size_t>(p)][at]);
+      u = std::max(u, local_upper_[static_cast<std::size_t>(p)][at]);
     }
-    const std::size_t at = static_cast<std::size_t>(locations[p]) * dim + k;
-    lower[k] = std::max(local_lower_[static_cast<std::size_t>(p)][at], extra_[k]);
-    upper[k] = std::max(local_upper_[static_cast<std::size_t>(p)][at], extra_[k]);
-    active[k] = local_active_[static_cast<std::size_t>(p)][at];
+    lower[k] = l;
+    upper[k] = u;
   }
 }
 

@@ -1,12 +1,17 @@
 #pragma once
-// Static per-clock lower/upper bound constants for extrapolation (global, not
-// per location). Bounds that are expressions over variables are bounded by
-// interval evaluation of their bytecode over the variables' declared ranges;
-// when that fails the clock gets the largest representable constant (no
-// extrapolation in effect for it). Diagonal constraints are detected so that
-// the caller can switch extrapolation off.
+// Static clock bound constants for extrapolation: global per-clock lower/upper
+// bounds, and per-location ones (the static analysis of Behrmann, Bouyer,
+// Fleury, Larsen 2003, with L and U kept apart as for Extra_LU+).
+//
+// Bounds that are expressions over variables are bounded by interval
+// evaluation of their bytecode over the variables' declared ranges; when that
+// fails the clock gets the largest representable constant (no extrapolation in
+// effect for it). A clock that is never compared (as a lower resp. upper bound)
+// gets zones::DBM::minus_infinity_bound. Diagonal constraints are detected so
+// that the caller can switch extrapolation off.
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -18,8 +23,8 @@ class ClockBoundsAnalysis {
  public:
   ClockBoundsAnalysis(const models::language::CheckedSystem& system, std::uint32_t dimension);
 
-  // both_ways: count every constant as a lower and an upper bound (predicates
-  // that may be used negated).
+  // Global bounds. both_ways: count every constant as a lower and an upper
+  // bound (predicates that may be used negated).
   void add(const models::language::Constraint& constraint, bool both_ways);
   void add_reset(const models::language::UpdateStep& step);
 
@@ -27,35 +32,39 @@ class ClockBoundsAnalysis {
   const std::vector<std::int32_t>& upper() const { return upper_; }
   bool diagonal() const { return diagonal_; }
 
-  // Per-location bounds (Behrmann et al.'s static LU bounds): a clock owned by
-  // one process and only tested and reset there gets, in location l, the
-  // largest constant it can be compared with before its next reset, found by a
-  // fixpoint over the process's edges. Other clocks keep the global bounds.
-  // `extra` constraints (queries) count everywhere. Call after all add()s.
+  // Per-location bounds. For process p, location l and clock x, L_p(l, x)
+  // (U_p(l, x)) is the largest constant x can be compared with as a lower
+  // (upper) bound by p, from l on, before p resets x: the constants of l's
+  // invariant and of l's outgoing guards, propagated backwards along p's edges
+  // that do not reset x (least fixpoint); −∞ when there is none. In a location
+  // vector, the bound of x is the maximum over the processes (another
+  // process's reset only shortens the paths, so ignoring it is safe) and over
+  // the `extra` constraints (queries, counted both ways, everywhere). A clock
+  // with L = U = −∞ is not compared before its next reset: its value does not
+  // matter and Extra_LU+ frees it. Clock comparisons through a computed clock
+  // index count for every clock; resets through one are not treated as resets.
   void compute_local(const std::vector<const models::language::Constraint*>& extra);
   bool has_local() const { return has_local_; }
-  // Bounds for a location vector, into lower/upper (size dimension).
-  // active[k] = 0 when clock k is never compared (nor reset to a non-zero
-  // value) before its next reset: its value does not matter (-∞ bounds; the
-  // caller frees it).
-  void local_bounds(const std::int32_t* locations, std::int32_t* lower, std::int32_t* upper,
-                    std::int32_t* active) const;
+  // Bounds for a location vector, into lower/upper (size dimension; entry 0 is 0).
+  void local_bounds(const std::int32_t* locations, std::int32_t* lower, std::int32_t* upper) const;
 
  private:
   // |value| bound of an integer expression, if interval evaluation succeeds.
   std::optional<std::int64_t> magnitude(const models::language::Expression& e) const;
-  void raise(std::vector<std::int32_t>& v, std::optional<std::int32_t> clock, std::int64_t c);
+  // Calls f(clock or nullopt for a computed index, is_lower, constant) for each
+  // bound a constraint puts on a clock (both kinds if both_ways); notes diagonals.
+  void for_each_bound(const models::language::Constraint& constraint, bool both_ways,
+                      const std::function<void(std::optional<std::int32_t>, bool, std::int32_t)>& f);
+  void raise(std::vector<std::int32_t>& v, std::optional<std::int32_t> clock, std::int32_t c) const;
 
   const models::language::CheckedSystem& system_;
   std::uint32_t dimension_;
   std::vector<std::int32_t> lower_, upper_;
   bool diagonal_ = false;
   bool has_local_ = false;
-  std::vector<std::int32_t> owner_;  // per clock: owning process if analysable locally, else -1
-  std::vector<std::int32_t> extra_;  // query constants per clock (both ways)
+  std::vector<std::int32_t> extra_lower_, extra_upper_;               // query constants per clock
   std::vector<std::vector<std::int32_t>> local_lower_, local_upper_;  // [process][location * dim + clock]
-  std::vector<std::vector<std::int32_t>> local_active_;
-  std::vector<bool> mentioned_;  // clocks that add()/add_reset() saw
+  std::vector<std::vector<std::int32_t>> relevant_;  // per clock: processes with a finite bound somewhere
 };
 
 }  // namespace gotiga::solver

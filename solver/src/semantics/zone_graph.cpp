@@ -93,7 +93,6 @@ void ZoneGraph::compute_clock_bounds(const ZoneGraphOptions& options) {
   local_lower_.resize(dimension_);
   local_upper_.resize(dimension_);
   local_maximal_.resize(dimension_);
-  local_active_.resize(dimension_);
 }
 
 lang::EvaluationContext ZoneGraph::context(DiscreteId state, const std::int32_t* bindings) const {
@@ -181,8 +180,9 @@ void ZoneGraph::close_forward(DiscreteId state, DBM& zone) {
 void ZoneGraph::extrapolate(DiscreteId state, DBM& zone) {
   if (zone.is_empty() || extrapolation_ == Extrapolation::none) return;
   if (!bounds_->has_local()) return extrapolate(zone);
-  bounds_->local_bounds(store_.locations(state).data(), local_lower_.data(), local_upper_.data(),
-                        local_active_.data());
+  // Clocks not compared before their next reset have −∞ bounds here: the
+  // extrapolation frees them.
+  bounds_->local_bounds(store_.locations(state).data(), local_lower_.data(), local_upper_.data());
   if (extrapolation_ == Extrapolation::max_bounds) {
     for (std::size_t k = 0; k < dimension_; ++k)
       local_maximal_[k] = std::max(local_lower_[k], local_upper_[k]);
@@ -190,9 +190,6 @@ void ZoneGraph::extrapolate(DiscreteId state, DBM& zone) {
   } else {
     zone.extrapolate_lu_bounds(local_lower_, local_upper_);
   }
-  // Clocks whose value does not matter here (-∞ bounds): forget them.
-  for (std::uint32_t k = 1; k < dimension_; ++k)
-    if (!local_active_[k]) zone.free(k);
 }
 
 void ZoneGraph::extrapolate(DBM& zone) const {

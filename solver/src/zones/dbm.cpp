@@ -342,12 +342,14 @@ void check_bounds_size(std::span<const std::int32_t> bounds, std::uint32_t dimen
                                 std::to_string(dimension) + ")");
   }
   for (std::size_t k = 1; k < bounds.size(); ++k) {
+    if (bounds[k] == DBM::minus_infinity_bound) continue;
     if (bounds[k] < 0 || bounds[k] > Bound::max_constant) {
       throw std::invalid_argument(std::string(what) + ": clock constants must be in 0.." +
-                                  std::to_string(Bound::max_constant));
+                                  std::to_string(Bound::max_constant) + " or minus_infinity_bound");
     }
   }
 }
+constexpr std::int32_t kMinusInfinity = DBM::minus_infinity_bound;
 }  // namespace
 
 void DBM::extrapolate_max_bounds(std::span<const std::int32_t> max_constants) {
@@ -356,13 +358,24 @@ void DBM::extrapolate_max_bounds(std::span<const std::int32_t> max_constants) {
   const std::uint32_t n = dimension_;
   bool changed = false;
   for (std::uint32_t i = 0; i < n; ++i) {
-    const Raw upper = raw::weak(i == 0 ? 0 : max_constants[i]);
+    // M_i = −∞: every finite bound of row i is above it.
+    const bool row_unbounded = i != 0 && max_constants[i] == kMinusInfinity;
+    const Raw upper = raw::weak(i == 0 || row_unbounded ? 0 : max_constants[i]);
     for (std::uint32_t j = 0; j < n; ++j) {
       if (i == j) continue;
       Raw& r = entry(i, j);
       if (r == kInf) continue;
+      if (j != 0 && max_constants[j] == kMinusInfinity) {
+        // (<, -M_j) with M_j = −∞: nothing is left but x_j >= 0 on row 0.
+        const Raw relaxed = i == 0 ? kLeZero : kInf;
+        if (r != relaxed) {
+          r = relaxed;
+          changed = true;
+        }
+        continue;
+      }
       const Raw lower = raw::strict(j == 0 ? 0 : -max_constants[j]);
-      if (r > upper) {
+      if (row_unbounded || r > upper) {
         r = kInf;
         changed = true;
       } else if (r < lower) {
@@ -379,24 +392,33 @@ void DBM::extrapolate_lu_bounds(std::span<const std::int32_t> lower, std::span<c
   check_bounds_size(upper, dimension_, "DBM::extrapolate_lu_bounds (upper)");
   if (is_empty()) return;
   const std::uint32_t n = dimension_;
-  auto L = [&](std::uint32_t k) { return k == 0 ? 0 : lower[k]; };
-  auto U = [&](std::uint32_t k) { return k == 0 ? 0 : upper[k]; };
   // The rules read the original lower bounds (row 0), which the i = 0 rule rewrites.
-  std::vector<Raw> row0(raw_, raw_ + n);
+  // above_u[k]: -c_0k > U_k (the lower bound of x_k exceeds U_k; always when U_k = −∞).
+  Raw row0[max_dimension];
+  bool above_u[max_dimension];
+  std::copy(raw_, raw_ + n, row0);
+  above_u[0] = false;
+  for (std::uint32_t k = 1; k < n; ++k)
+    above_u[k] = upper[k] == kMinusInfinity || row0[k] < raw::strict(-upper[k]);
   bool changed = false;
   for (std::uint32_t j = 1; j < n; ++j) {
-    if (row0[j] < raw::strict(-U(j))) {
-      entry(0, j) = raw::strict(-U(j));
+    if (!above_u[j]) continue;
+    // c_0j := (<, -U_j); for U_j = −∞ only x_j >= 0 remains.
+    const Raw relaxed = upper[j] == kMinusInfinity ? kLeZero : raw::strict(-upper[j]);
+    if (row0[j] < relaxed) {
+      entry(0, j) = relaxed;
       changed = true;
     }
   }
   for (std::uint32_t i = 1; i < n; ++i) {
-    const bool lower_beyond_l = row0[i] < raw::strict(-L(i));
+    // Row i goes entirely when L_i = −∞ or the lower bound of x_i exceeds L_i.
+    const bool row_free = lower[i] == kMinusInfinity || row0[i] < raw::strict(-lower[i]);
+    const Raw limit = row_free ? kInf : raw::weak(lower[i]);
     for (std::uint32_t j = 0; j < n; ++j) {
       if (i == j) continue;
       Raw& r = entry(i, j);
       if (r == kInf) continue;
-      if (r > raw::weak(L(i)) || lower_beyond_l || (j != 0 && row0[j] < raw::strict(-U(j)))) {
+      if (row_free || r > limit || above_u[j]) {
         r = kInf;
         changed = true;
       }

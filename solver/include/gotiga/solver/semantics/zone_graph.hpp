@@ -55,8 +55,8 @@ class ModelError : public std::runtime_error {
 
 enum class Extrapolation {
   none,        // exact zones (terminates only on models with bounded clocks)
-  max_bounds,  // Extra_M (k-normalisation), global per-clock constants: for games
-  lu_bounds,   // Extra_LU+, global per-clock lower/upper constants: the checker's default
+  max_bounds,  // Extra_M (k-normalisation) with per-clock constants M = max(L, U)
+  lu_bounds,   // Extra_LU+ with per-clock lower/upper constants: the checker's default
 };
 
 struct ZoneGraphOptions {
@@ -64,7 +64,8 @@ struct ZoneGraphOptions {
   // Predicates (queries, objectives) whose clock constants must count in the
   // extrapolation bounds.
   std::vector<const lang::Constraint*> extra_constraints;
-  // Per-location bounds for clocks owned and only used by one process.
+  // Per-location bounds (static analysis per process location; −∞ for clocks
+  // not compared before their next reset); false: one global bound per clock.
   bool local_bounds = true;
 };
 
@@ -113,6 +114,7 @@ class ZoneGraph {
   bool extrapolating() const { return extrapolation_ != Extrapolation::none; }
   Extrapolation extrapolation() const { return extrapolation_; }
   bool has_diagonal_constraints() const { return diagonal_; }
+  // Global bounds per clock; zones::DBM::minus_infinity_bound for a clock never compared that way.
   std::span<const std::int32_t> lower_bounds() const { return lower_; }
   std::span<const std::int32_t> upper_bounds() const { return upper_; }
 
@@ -194,7 +196,7 @@ class ZoneGraph {
   bool diagonal_ = false;
   std::vector<std::int32_t> lower_, upper_, maximal_;
   std::unique_ptr<ClockBoundsAnalysis> bounds_;
-  std::vector<std::int32_t> local_lower_, local_upper_, local_maximal_, local_active_;
+  std::vector<std::int32_t> local_lower_, local_upper_, local_maximal_;
   DiscreteStore store_;
   lang::Evaluator evaluator_;
   std::vector<std::unique_ptr<DiscreteInfo>> infos_;

@@ -94,13 +94,19 @@ class DBM {
   friend bool operator==(const DBM& a, const DBM& b);
   std::size_t hash() const;
 
+  // The bound −∞ in the constant vectors of the extrapolations below: the clock is not compared
+  // (that way) at all, so its value (resp. its lower/upper bounds) can be forgotten. With M = −∞,
+  // or L = U = −∞, the clock is freed (only x >= 0 is kept). Any other entry must be >= 0.
+  static constexpr std::int32_t minus_infinity_bound = INT32_MIN;
+
   // Extra_M (k-normalisation) with max_constants[k] the largest constant clock k is compared with
-  // (index 0 is ignored; every entry must be >= 0). Over-approximates; valuations whose clocks are
-  // all <= their maximal constant keep their membership. Throws std::invalid_argument on bad size.
+  // (index 0 is ignored; every entry must be >= 0 or minus_infinity_bound). Over-approximates;
+  // valuations whose clocks are all <= their maximal constant keep their membership. Throws
+  // std::invalid_argument on bad size.
   void extrapolate_max_bounds(std::span<const std::int32_t> max_constants);
   // Extra_LU^+ (Behrmann, Bouyer, Larsen, Pelánek 2006) with lower/upper bound constants per clock
-  // (index 0 ignored; entries >= 0). Coarser than Extra_M for L = U = M; only for diagonal-free
-  // models, and never for winning sets.
+  // (index 0 ignored; entries >= 0 or minus_infinity_bound). Coarser than Extra_M for L = U = M;
+  // only for diagonal-free models, and never for winning sets.
   void extrapolate_lu_bounds(std::span<const std::int32_t> lower, std::span<const std::int32_t> upper);
 
   // Exact membership of the rational valuation x_k = numerators[k] / denominator (numerators[0]
