@@ -38,3 +38,9 @@ for plates in 1 2 3 4 5 6 7; do
   cp "$corpus/prodcell-control-det.q" "$work/prodcell-$plates.q"
   bench "prodcell, $plates plates" "$work/prodcell-$plates.xml" 5
 done
+# Our own scaled game (bench/games/gen-doors.py): a robot through N doors
+# that open and close on their own; query 1 is won.
+for doors in 1 2 3; do  # 4 doors: over 5 minutes on-the-fly (solver limit, see report)
+  python3 bench/games/gen-doors.py "$doors" "$work/doors-$doors.xml"
+  bench "doors, $doors doors" "$work/doors-$doors.xml" 1
+done
