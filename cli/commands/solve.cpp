@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "gotiga/cli/command.hpp"
+#include "gotiga/cli/controller_report.hpp"
 #include "gotiga/cli/logging.hpp"
 #include "gotiga/cli/model_input.hpp"
 #include "gotiga/exporters/uppaal_xml.hpp"
@@ -42,76 +43,6 @@ struct Answer {
   std::string controller_message;
   std::string controller_json;  // the "recheck" JSON object
 };
-
-struct ControllerRequest {
-  bool recheck = false;
-  std::string file;  // write the closed loop here (after a passed recheck)
-  exporters::Profile profile = exporters::Profile::uppaal5;
-};
-
-// Builds the closed loop, re-verifies it and writes it if asked.
-void export_controller(solver::ZoneGraph& graph, const game::GameResult& result,
-                       const game::Strategy& strategy, const game::Objective& objective,
-                       const ControllerRequest& request, std::size_t max_states, Answer& answer) {
-  if (!result.winning) {
-    answer.controller_status = "none";
-    answer.controller_message = "no controller: the controller cannot win this game";
-    return;
-  }
-  game::ClosedLoop loop;
-  try {
-    loop = game::build_controller(graph, result, strategy, objective);
-  } catch (const game::ControllerRefused& e) {
-    answer.controller_status = "refused";
-    answer.controller_message = e.what();
-    return;
-  }
-  game::RecheckOptions options;
-  options.max_states = max_states;
-  const game::RecheckResult r = game::recheck(loop, options);
-  answer.controller_status = r.passed()                                               ? "passed"
-                             : r.status == game::RecheckResult::Status::limit_reached ? "limit"
-                                                                                      : "failed";
-  std::ostringstream text, json;
-  json << "{\"status\": " << json_quote(answer.controller_status) << ", \"seconds\": " << r.seconds
-       << ", \"controller_locations\": " << loop.controller_locations
-       << ", \"controller_edges\": " << loop.controller_edges
-       << ", \"plant_edge_copies\": " << loop.plant_edge_copies;
-  if (!r.reason.empty()) json << ", \"reason\": " << json_quote(r.reason);
-  if (!r.trace.empty()) json << ", \"trace\": " << json_quote(r.trace);
-  json << ", \"checks\": [";
-  for (std::size_t k = 0; k < r.checks.size(); ++k) {
-    const auto& c = r.checks[k];
-    json << (k ? ", " : "") << "{\"meaning\": " << json_quote(c.query.meaning)
-         << ", \"query\": " << json_quote(c.query.formula) << ", \"verdict\": " << json_quote(c.verdict)
-         << ", \"states\": " << c.states << ", \"seconds\": " << c.seconds << "}";
-  }
-  json << "]";
-  if (r.passed()) {
-    text << "Re-verification: passed (closed loop plant || " << loop.controller << ": ";
-    for (std::size_t k = 0; k < r.checks.size(); ++k) text << (k ? "; " : "") << r.checks[k].query.meaning;
-    text << ")";
-    if (!request.file.empty()) {
-      models::Diagnostics diagnostics;
-      exporters::ExportOptions export_options;
-      export_options.profile = request.profile;
-      exporters::write_uppaal_xml(request.file, loop.network, export_options, diagnostics);
-      for (const auto& d : diagnostics.all()) spdlog::debug("{}", d.format());
-      text << "\nController written to " << request.file << " (" << loop.controller_locations
-           << " controller locations, " << loop.controller_edges << " controller edges, "
-           << loop.plant_edge_copies << " guarded copies of controllable plant edges)";
-      json << ", \"file\": " << json_quote(request.file);
-    }
-  } else if (r.status == game::RecheckResult::Status::limit_reached) {
-    text << "Re-verification: UNDECIDED: " << r.reason;
-  } else {
-    text << "Re-verification: FAILED: " << r.reason;
-    if (!r.trace.empty()) text << "\n" << r.trace;
-  }
-  json << "}";
-  answer.controller_message = text.str();
-  answer.controller_json = json.str();
-}
 
 game::SolverOptions solver_options(const po::variables_map& vm) {
   game::SolverOptions options;
@@ -167,8 +98,13 @@ Answer solve_control(const lang::CheckedSystem& system, const lang::CheckedQuery
     if (strategy_format == "text") answer.strategy_text = game::strategy_text(graph, strategy);
     if (strategy_format == "dot") answer.strategy_text = game::strategy_dot(graph, strategy);
     if (!strategy_format.empty()) answer.strategy_json = game::strategy_json(graph, strategy);
-    if (controller.recheck)
-      export_controller(graph, result, strategy, objective, controller, options.max_states, answer);
+    if (controller.recheck) {
+      ControllerReport report =
+          report_controller(graph, result, strategy, objective, controller, options.max_states);
+      answer.controller_status = std::move(report.status);
+      answer.controller_message = std::move(report.text);
+      answer.controller_json = std::move(report.json);
+    }
   }
   answer.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return answer;

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "gotiga/cli/command.hpp"
+#include "gotiga/cli/controller_report.hpp"
 #include "gotiga/cli/logging.hpp"
 #include "gotiga/cli/model_input.hpp"
 #include "gotiga/cli/synthesis.hpp"
@@ -135,8 +136,19 @@ int run_synth(const po::variables_map& vm) {
   std::size_t omitted = 0;
   std::string strategy_output;
   const bool want_dot = vm.count("dot") > 0;
-  if (!strategy_format.empty() || want_dot) {
+  ControllerRequest controller;
+  if (vm.count("controller")) controller.file = vm["controller"].as<std::string>();
+  controller.recheck = vm.count("recheck") > 0 || !controller.file.empty();
+  controller.profile = export_options.profile;
+  ControllerReport controller_report;
+  if (!strategy_format.empty() || want_dot || controller.recheck) {
     strategy = game::extract_strategy(graph, result);
+    if (controller.recheck) {
+      controller_report =
+          report_controller(graph, result, *strategy, objective, controller, options.max_states);
+      if (controller_report.status == "passed" && !controller.file.empty())
+        written.push_back(controller.file);
+    }
     game::Strategy shown = plant_states_only(graph, *g, *strategy, omitted);
     if (strategy_format == "text") strategy_output = synthesis_strategy_text(graph, *g, *strategy).text;
     if (strategy_format == "json") strategy_output = game::strategy_json(graph, shown);
@@ -163,7 +175,12 @@ int run_synth(const po::variables_map& vm) {
     }
   }
   const double total_seconds = seconds_since(total_start);
-  const int code = result.winning ? exit_success : exit_not_satisfied;
+  // A controller that fails its re-verification is a bug of gotiga's, never
+  // a verdict (exit 3); one that cannot be encoded exactly is refused (exit 3
+  // as well: the verdict stands, the requested file is missing).
+  const bool controller_ok =
+      !controller.recheck || controller_report.status == "passed" || controller_report.status == "none";
+  const int code = !controller_ok ? exit_internal : result.winning ? exit_success : exit_not_satisfied;
 
   std::size_t pta_locations = 0, pta_edges = 0, pta_clocks = 0;
   if (g->unfolding) {
@@ -199,6 +216,7 @@ int run_synth(const po::variables_map& vm) {
       << "},\n  \"peak_memory_kib\": " << peak_memory_kib() << ",\n  \"written\": [";
     for (std::size_t i = 0; i < written.size(); ++i) j << (i ? ", " : "") << json_quote(written[i]);
     j << "]";
+    if (!controller_report.json.empty()) j << ",\n  \"recheck\": " << controller_report.json;
     if (strategy && strategy_format == "json") j << ",\n  \"strategy\": " << strategy_output;
     j << ",\n  \"exit_code\": " << code << "\n}\n";
     std::cout << j.str();
@@ -223,6 +241,11 @@ int run_synth(const po::variables_map& vm) {
                 "time        %.3f s (unfold %.3f, compose %.3f, solve %.3f), peak memory %ld KiB\n",
                 total_seconds, g->unfold_seconds, g->compose_seconds, solve_seconds, peak_memory_kib());
   out << timing;
+  if (!controller_report.text.empty()) out << controller_report.text << "\n";
+  if (controller_report.status == "failed")
+    std::cerr << "error: internal error: the strategy's controller fails its re-verification\n";
+  else if (controller_report.status == "refused" || controller_report.status == "limit")
+    std::cerr << "error: no controller written: " << controller_report.text << "\n";
   for (const auto& w : written) out << "wrote       " << w << "\n";
   if (!strategy_output.empty()) {
     if (strategy_format == "text") {
@@ -243,7 +266,8 @@ int run_synth(const po::variables_map& vm) {
 const CommandRegistrar registrar{Command{
     "synth", "synthesise a controller: Golog program + platform TA + MTL constraints (the main job)",
     "gotiga synth [--program P.golog] --platform R.xml [--platform R2.xml ...] [--constraints C.mtl] "
-    "[--goal PRED] [-o GAME.xml] [--strategy text|json|dot] [--dot DIR] [--json]",
+    "[--goal PRED] [-o GAME.xml] [--controller CTRL.xml] [--recheck] [--strategy text|json|dot] [--dot DIR] "
+    "[--json]",
     [](po::options_description& options, po::positional_options_description&) {
       options.add_options()("program", po::value<std::string>(), "the Golog program (.golog)")(
           "platform", po::value<std::vector<std::string>>()->composing(),
@@ -258,6 +282,12 @@ const CommandRegistrar registrar{Command{
           "strategy", po::value<std::string>(),
           "print the strategy (the environment's counter-strategy if no controller exists): text, json or "
           "dot")(
+          "controller", po::value<std::string>(),
+          "write the controller: the closed loop plant || Controller as UPPAAL XML (profile of --profile); "
+          "implies --recheck, and the file is written only if the re-verification passes")(
+          "recheck",
+          "re-verify the strategy: model-check plant || controller against the objective "
+          "(docs/controller.md); a failure is exit 3")(
           "dot", po::value<std::string>(),
           "write program, platform, observers and strategy as Graphviz files into this directory (PNG too "
           "when Graphviz is installed)")("algorithm", po::value<std::string>()->default_value("otf"),

@@ -236,3 +236,27 @@ TEST(Synth, PlatformConstraintAgreesWithTheNativeQuery) {
   EXPECT_EQ(run_gotiga("synth --platform '" + door + "' --constraints '" + passing + "'").exit_code,
             run_gotiga("solve '" + door + "' '" + native + "'").exit_code);
 }
+
+// Every controller of the examples passes its re-verification (plant ||
+// controller model-checked against the objective), and is written only then.
+TEST(Synth, ControllersOfTheExamplesReVerify) {
+  const std::string camera = "--program '" + examples + "tacos-camera/program.golog' --constraints '" +
+                             examples + "tacos-camera/constraints.mtl'";
+  for (const std::string& inputs : {carrier, deadline, camera}) {
+    const std::string xml = temp_path("controller.xml");
+    auto r = run_gotiga("synth " + inputs + " --controller '" + xml + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+    EXPECT_NE(r.out.find("Re-verification: passed"), std::string::npos) << r.out;
+    ASSERT_TRUE(std::filesystem::exists(xml));
+    EXPECT_EQ(run_gotiga("check '" + xml + "'").exit_code, 0);
+    std::filesystem::remove(xml);
+    auto json = run_gotiga("synth " + inputs + " --recheck --json");
+    EXPECT_EQ(json.exit_code, 0);
+    EXPECT_NE(json.out.find("\"recheck\": {\"status\": \"passed\""), std::string::npos) << json.out;
+  }
+  const std::string xml = temp_path("no_controller.xml");
+  auto lost = run_gotiga("synth " + slow_arm + " --controller '" + xml + "'");
+  EXPECT_EQ(lost.exit_code, 1) << lost.err << lost.out;
+  EXPECT_NE(lost.out.find("no controller"), std::string::npos) << lost.out;
+  EXPECT_FALSE(std::filesystem::exists(xml));
+}
