@@ -164,6 +164,26 @@ TEST(Semantics, LivenessFollowsMaximalPaths) {
   EXPECT_EQ(verdicts(*model("", {loop}, "system P;", {"A<> P.B", "E[] P.A", "P.A --> P.B"})), "NSN");
 }
 
+// A cycle of another process must not count as a loop that avoids B: the
+// door has to open by x == 4 whatever the blinker does. With extrapolation the
+// blinker's cycle returns to a zone *included* in one on the DFS stack, which
+// is not a cycle of the run (a regression: A<> was NOT satisfied here).
+TEST(Semantics, LivenessIsNotFooledByZonesIncludedInTheStack) {
+  Tmpl door{"Door", "clock x;", {{"Closed", "x <= 4"}, {"Open"}}, {{"Closed", "Open", "x >= 1"}}};
+  Tmpl blinker{"Blink",
+               "clock y;",
+               {{"Off", "y <= 4"}, {"On", "y <= 3"}},
+               {{"Off", "On", "y >= 1", "", "y = 0"}, {"On", "Off", "y >= 2", "", "y = 0"}}};
+  auto m =
+      model("", {door, blinker}, "system Door, Blink;", {"A<> Door.Open", "E[] Door.Closed", "A<> Blink.On"});
+  EXPECT_EQ(verdicts(*m), "SNS");
+  // Without the door's invariant, staying closed forever is a real maximal path.
+  Tmpl lazy{"Door", "clock x;", {{"Closed"}, {"Open"}}, {{"Closed", "Open", "x >= 1"}}};
+  EXPECT_EQ(
+      verdicts(*model("", {lazy, blinker}, "system Door, Blink;", {"A<> Door.Open", "E[] Door.Closed"})),
+      "NS");
+}
+
 TEST(Semantics, TracesHaveConcreteDelays) {
   Tmpl p{"P", "clock x;", {{"A"}, {"B"}, {"C", "x <= 3"}}, {{"A", "B", "x > 1"}, {"B", "C", "x < 2"}}};
   auto m = model("", {p}, "system P;", {"E<> P.C and P.x >= 2", "A[] not P.C"});

@@ -2,9 +2,15 @@
 // path is infinite, or it ends in a state from which time can diverge with p
 // holding forever, or in a state with no outgoing transition at all (no action
 // after any delay, and no further delay). Searched depth-first in the zone
-// graph restricted to p (each zone delay-closed within p), with a passed list
-// under inclusion: a successor included in a state on the DFS stack closes a
-// cycle; one included in a finished state adds nothing.
+// graph restricted to p (each zone delay-closed within p). A successor equal
+// to a state on the DFS stack closes a cycle: every point of a zone-graph
+// successor has a predecessor in its source, so a cycle of equal (finitely
+// many, extrapolated) zones yields an infinite run. A successor merely
+// *included* in a state on the stack does not (its points need not come
+// back to themselves; Extra_LU+ can make a door that must open by x == 4
+// look like it loops forever), so it is explored as a state of its own. A
+// successor included in a finished state adds nothing: that state's whole
+// zone has no witness.
 
 #include <cstdint>
 
@@ -155,17 +161,17 @@ bool MaximalPathSearch::search(DiscreteId start, const Federation& entry) {
   auto visit = [&](DiscreteId d, DBM zone, std::uint32_t transition) -> int {
     if (d >= m.passed.size()) m.passed.resize(m.graph.store().size());
     for (std::uint32_t k : m.passed[d]) {
-      if (!m.nodes[k].on_stack || !zone.is_subset_of(m.nodes[k].zone)) continue;
+      if (!m.nodes[k].on_stack || !(zone == m.nodes[k].zone)) continue;
       for (std::size_t s = 0; s < stack.size(); ++s)
         if (stack[s].node == k) {
           witness(static_cast<std::int64_t>(s));
           path_.push_back({d, std::move(zone), transition});
-          ending_ = "infinite: the path returns to a state it includes (loop)";
+          ending_ = "infinite: the path returns to a state on it (loop)";
           return 1;
         }
     }
     for (std::uint32_t k : m.passed[d])
-      if (zone.is_subset_of(m.nodes[k].zone)) return -1;
+      if (!m.nodes[k].on_stack && zone.is_subset_of(m.nodes[k].zone)) return -1;
     const auto index = static_cast<std::uint32_t>(m.nodes.size());
     m.nodes.push_back({d, true, transition, zone});
     m.passed[d].push_back(index);
