@@ -9,12 +9,12 @@ explored):
                 query E<> P(1).cs && P(2).cs (mutex violation)
   traingate N   N trains and a gate with a FIFO buffer (circular array);
                 query E<> Train(0).Cross && Train(1).Cross
-  csma N        CSMA/CD (lambda = 26, sigma = 52 slots) with N stations;
-                query E<> two stations transmitting beyond the collision window
+  csma N        CSMA/CD with N stations (lambda = 808, sigma = 26), the model of
+                TChecker's examples/csmacd.sh; query E<> false (whole state space)
 
 Usage: gen_families.py OUT_DIR [--fischer 2..10] [--traingate 2..8] [--csma 2..8]
 Writes OUT_DIR/<family>-<N>.xml, .q, .tck and OUT_DIR/<family>-<N>.labels
-(the TChecker labels that form the bad state).
+(the TChecker labels that form the bad state; empty: nothing is searched).
 """
 
 import argparse
@@ -133,31 +133,66 @@ def traingate(n):
     return xml, query, "\n".join(t) + "\n", "cross0,cross1"
 
 
-def csma(n, lam=26, sigma=52):
-    # Bus: Idle --begin?--> Active --end?--> Idle; Active --begin? (y < sigma)--> Collision;
-    # Active --busy! (y >= sigma)--> Active; Collision (y < sigma) --cd! broadcast--> Idle.
-    decl = ("const int N = %d;\nconst int LAMBDA = %d;\nconst int SIGMA = %d;\ntypedef int[0,N-1] id_t;\n"
-            "chan begin, end;\nbroadcast chan busy, cd;\n" % (n, lam, sigma))
-    bus_locations = [("Idle", "", None), ("Active", "", None), ("Collision", "y < SIGMA", None)]
+def csma(n, lam=808, sigma=26):
+    # CSMA/CD as in TChecker's examples/csmacd.sh: binary begin/busy/end; after a collision the bus
+    # notifies the stations one by one (cd[j]) from a committed location.
+    decl = ("const int N = %d;\nconst int LAMBDA = %d;\nconst int SIGMA = %d;\ntypedef int[1,N] id_t;\n"
+            "chan begin, busy, end;\nchan cd[N + 1];\nint[1,N+1] j = 1;\n" % (n, lam, sigma))
+    bus_locations = [("Idle", "", None), ("Active", "", None), ("Collision", "y < SIGMA", None),
+                     ("Loop", "", "committed")]
     bus_edges = [("Idle", "Active", "", "", "begin?", "y = 0"),
-                 ("Active", "Idle", "", "", "end?", "y = 0"),
                  ("Active", "Collision", "", "y < SIGMA", "begin?", "y = 0"),
                  ("Active", "Active", "", "y >= SIGMA", "busy!", ""),
-                 ("Collision", "Idle", "", "y < SIGMA", "cd!", "y = 0")]
+                 ("Active", "Idle", "", "", "end?", "y = 0"),
+                 ("Collision", "Loop", "", "y < SIGMA", "", "j = 1"),
+                 ("Loop", "Idle", "", "j == N + 1 && y < SIGMA", "", "y = 0, j = 1"),
+                 ("Loop", "Loop", "", "j <= N", "cd[j]!", "j = j + 1")]
     st_locations = [("Wait", "", None), ("Start", "x <= LAMBDA", None), ("Retry", "x < 2 * SIGMA", None)]
     st_edges = [("Wait", "Start", "", "", "begin!", "x = 0"),
                 ("Wait", "Retry", "", "", "busy?", "x = 0"),
-                ("Wait", "Retry", "", "", "cd?", "x = 0"),
+                ("Wait", "Wait", "", "", "cd[id]?", "x = 0"),
+                ("Wait", "Retry", "", "", "cd[id]?", "x = 0"),
                 ("Start", "Wait", "", "x == LAMBDA", "end!", "x = 0"),
-                ("Start", "Retry", "", "x < SIGMA", "cd?", "x = 0"),
+                ("Start", "Retry", "", "x < SIGMA", "cd[id]?", "x = 0"),
                 ("Retry", "Start", "", "x < 2 * SIGMA", "begin!", "x = 0"),
                 ("Retry", "Retry", "", "x < 2 * SIGMA", "busy?", "x = 0"),
-                ("Retry", "Retry", "", "x < 2 * SIGMA", "cd?", "x = 0")]
+                ("Retry", "Retry", "", "x < 2 * SIGMA", "cd[id]?", "x = 0")]
     xml = xml_document(decl, [("Bus", "", "clock y;", bus_locations, bus_edges),
                               ("Station", "const id_t id", "clock x;", st_locations, st_edges)],
                        "system Bus, Station;")
-    query = "E<> Station(0).Start && Station(1).Start && Station(0).x >= SIGMA && Station(1).x >= SIGMA\n"
-    return xml, query, None, None
+    # Nothing is searched: both tools explore the whole state space.
+    query = "E<> false\n"
+    t = ["system:csmacd_%d" % n, "", "event:tau", "event:begin", "event:busy", "event:end", "event:cd"]
+    t += ["event:cd%d" % p for p in range(1, n + 1)]
+    t += ["", "process:Bus", "int:1:1:%d:1:j" % (n + 1), "clock:1:y",
+          "location:Bus:Idle{initial:}", "location:Bus:Active{}",
+          "location:Bus:Collision{invariant:y<%d}" % sigma, "location:Bus:Loop{committed:}",
+          "edge:Bus:Idle:Active:begin{do:y=0}",
+          "edge:Bus:Active:Collision:begin{provided:y<%d : do:y=0}" % sigma,
+          "edge:Bus:Active:Active:busy{provided:y>=%d}" % sigma,
+          "edge:Bus:Active:Idle:end{do:y=0}",
+          "edge:Bus:Collision:Loop:tau{provided:y<%d : do:j=1}" % sigma,
+          "edge:Bus:Loop:Idle:tau{provided:j==%d&&y<%d : do:y=0;j=1}" % (n + 1, sigma)]
+    t += ["edge:Bus:Loop:Loop:cd%d{provided:j==%d : do:j=j+1}" % (p, p) for p in range(1, n + 1)]
+    t.append("")
+    for p in range(1, n + 1):
+        q = "Station%d" % p
+        t += ["process:%s" % q, "clock:1:x%d" % p,
+              "location:%s:Wait{initial:}" % q,
+              "location:%s:Start{invariant:x%d<=%d}" % (q, p, lam),
+              "location:%s:Retry{invariant:x%d<%d}" % (q, p, 2 * sigma),
+              "edge:%s:Wait:Start:begin{do:x%d=0}" % (q, p),
+              "edge:%s:Wait:Retry:busy{do:x%d=0}" % (q, p),
+              "edge:%s:Wait:Wait:cd{do:x%d=0}" % (q, p),
+              "edge:%s:Wait:Retry:cd{do:x%d=0}" % (q, p),
+              "edge:%s:Start:Wait:end{provided:x%d==%d : do:x%d=0}" % (q, p, lam, p),
+              "edge:%s:Start:Retry:cd{provided:x%d<%d : do:x%d=0}" % (q, p, sigma, p),
+              "edge:%s:Retry:Start:begin{provided:x%d<%d : do:x%d=0}" % (q, p, 2 * sigma, p),
+              "edge:%s:Retry:Retry:busy{provided:x%d<%d : do:x%d=0}" % (q, p, 2 * sigma, p),
+              "edge:%s:Retry:Retry:cd{provided:x%d<%d : do:x%d=0}" % (q, p, 2 * sigma, p),
+              "sync:Bus@begin:%s@begin" % q, "sync:Bus@busy:%s@busy" % q,
+              "sync:Bus@cd%d:%s@cd" % (p, q), "sync:Bus@end:%s@end" % q, ""]
+    return xml, query, "\n".join(t) + "\n", ""
 
 
 FAMILIES = {"fischer": fischer, "traingate": traingate, "csma": csma}
@@ -168,7 +203,7 @@ def main():
     parser.add_argument("out")
     parser.add_argument("--fischer", default="2..10")
     parser.add_argument("--traingate", default="2..8")
-    parser.add_argument("--csma", default="")
+    parser.add_argument("--csma", default="2..8")
     args = parser.parse_args()
     os.makedirs(args.out, exist_ok=True)
     for family, spec in (("fischer", args.fischer), ("traingate", args.traingate), ("csma", args.csma)):

@@ -3,7 +3,8 @@
 per model size, the states explored, zones stored, wall time and peak memory.
 With --tchecker PATH/tck-reach it also runs `tck-reach -a covreach` on the same
 models (TChecker format) in the same run and prints the ratios
-gotiga/TChecker of time and of stored zones.
+gotiga/TChecker of time, of stored zones and of peak memory (and flags
+models where the two answers differ).
 
 Usage: run_families.py GOTIGA MODEL_DIR [--tchecker TCK_REACH] [--timeout S]
        [--families fischer,traingate,csma]
@@ -38,8 +39,10 @@ def run_gotiga(gotiga, model, timeout):
     out, seconds, peak = r
     m = re.search(r"states explored: (\d+), zones stored: (\d+)", out)
     verdict = "NOT" if "NOT satisfied" in out else ("sat" if "satisfied" in out else "?")
+    search = re.search(r"time: ([0-9.]+) s", out)
     return {"explored": int(m.group(1)) if m else -1, "stored": int(m.group(2)) if m else -1,
-            "seconds": seconds, "peak_kb": peak, "verdict": verdict}
+            "seconds": seconds, "search": float(search.group(1)) if search else -1, "peak_kb": peak,
+            "verdict": verdict}
 
 
 def run_tchecker(tck, model, timeout):
@@ -48,13 +51,15 @@ def run_tchecker(tck, model, timeout):
         return None
     with open(model[:-4] + ".labels") as f:
         labels = f.read().strip()
-    r = measure([tck, "-a", "covreach", "-l", labels, tck_file], timeout)
+    command = [tck, "-a", "covreach"] + (["-l", labels] if labels else []) + [tck_file]
+    r = measure(command, timeout)
     if r is None:
         return None
     out, seconds, peak = r
     stats = dict(re.findall(r"^(\w+) (\S+)$", out, re.M))
     return {"explored": int(stats.get("VISITED_STATES", -1)), "stored": int(stats.get("STORED_STATES", -1)),
-            "seconds": seconds, "peak_kb": peak, "verdict": stats.get("REACHABLE", "?")}
+            "seconds": seconds, "search": float(stats.get("RUNNING_TIME_SECONDS", -1)), "peak_kb": peak,
+            "verdict": stats.get("REACHABLE", "?")}
 
 
 def main():
@@ -66,10 +71,12 @@ def main():
     parser.add_argument("--families", default="fischer,traingate,csma")
     args = parser.parse_args()
 
-    header = "%-14s %10s %10s %9s %9s" % ("model", "explored", "stored", "time[s]", "peak[MB]")
+    # time = wall time of the whole process (start-up and parsing included); search = the tool's own
+    # figure for the exploration. Ratios are gotiga / TChecker.
+    header = "%-13s %9s %9s %8s %8s %7s" % ("model", "explored", "stored", "time[s]", "search", "MB")
     if args.tchecker:
-        header += " | %10s %10s %9s %9s | %8s %8s" % ("tck-vis", "tck-stored", "tck-t[s]", "tck-MB", "t-ratio",
-                                                      "z-ratio")
+        header += " | %9s %9s %8s %8s %7s | %6s %6s %6s %6s" % (
+            "tck-vis", "tck-stor", "time[s]", "search", "MB", "time", "search", "zones", "memory")
     print(header)
     for family in args.families.split(","):
         models = glob.glob(os.path.join(args.models, family + "-*.xml"))
@@ -78,19 +85,24 @@ def main():
             name = os.path.basename(model)[:-4]
             g = run_gotiga(args.gotiga, model, args.timeout)
             if g is None:
-                line = "%-14s %10s" % (name, "timeout")
+                line = "%-13s %9s %9s %8s %8s %7s" % (name, "timeout", "", "", "", "")
             else:
-                line = "%-14s %10d %10d %9.3f %9.1f" % (name, g["explored"], g["stored"], g["seconds"],
-                                                       g["peak_kb"] / 1024)
+                line = "%-13s %9d %9d %8.3f %8.3f %7.1f" % (name, g["explored"], g["stored"], g["seconds"],
+                                                           g["search"], g["peak_kb"] / 1024)
             if args.tchecker:
                 t = run_tchecker(args.tchecker, model, args.timeout)
                 if t is None:
-                    line += " | %10s" % ("n/a" if not os.path.exists(model[:-4] + ".tck") else "timeout")
+                    line += " | %9s" % ("n/a" if not os.path.exists(model[:-4] + ".tck") else "timeout")
                 else:
-                    line += " | %10d %10d %9.3f %9.1f" % (t["explored"], t["stored"], t["seconds"],
-                                                         t["peak_kb"] / 1024)
+                    line += " | %9d %9d %8.3f %8.3f %7.1f" % (t["explored"], t["stored"], t["seconds"], t["search"],
+                                                             t["peak_kb"] / 1024)
                     if g is not None and t["seconds"] > 0 and t["stored"] > 0:
-                        line += " | %8.2f %8.2f" % (g["seconds"] / t["seconds"], g["stored"] / t["stored"])
+                        line += " | %6.2f %6.2f %6.2f %6.2f" % (
+                            g["seconds"] / t["seconds"], g["search"] / max(t["search"], 1e-6),
+                            g["stored"] / t["stored"], g["peak_kb"] / max(t["peak_kb"], 1))
+                    if g is not None and g["verdict"] != "?" and t["verdict"] != "?":
+                        if (g["verdict"] == "sat") != (t["verdict"] == "true"):
+                            line += "  ANSWERS DIFFER (gotiga %s, tck %s)" % (g["verdict"], t["verdict"])
             print(line, flush=True)
 
 

@@ -26,6 +26,9 @@ class SearchMonitor {
     if (options_.max_states && stored > options_.max_states)
       throw LimitReached{"state limit reached: more than " + std::to_string(options_.max_states) +
                          " symbolic states stored (--max-states)"};
+    if (options_.max_explored && explored > options_.max_explored)
+      throw LimitReached{"limit reached: more than " + std::to_string(options_.max_explored) +
+                         " symbolic states explored"};
     if ((explored & 255) != 0) return;
     if (options_.max_memory_mb && memory_bytes / (1024 * 1024) >= options_.max_memory_mb)
       throw LimitReached{"memory limit reached: the state store uses about " +

@@ -29,7 +29,11 @@ struct CheckOptions {
   SearchOrder order = SearchOrder::bfs;
   std::size_t max_states = 0;     // stored symbolic states; 0 = no limit
   std::size_t max_memory_mb = 0;  // estimated store size; 0 = no limit
-  bool want_trace = true;         // diagnostic trace for E<> witnesses / A[] counterexamples
+  // Expanded symbolic states; 0 = no limit. Bounds searches whose zones keep
+  // growing (exact zones of unbounded clocks), where each new zone replaces
+  // the one it covers and the store does not grow.
+  std::size_t max_explored = 0;
+  bool want_trace = true;  // diagnostic trace for E<> witnesses / A[] counterexamples
   // Called about twice a second during long searches.
   std::function<void(const Progress&)> progress;
   // nullopt: LU for E<>/A[] without `deadlock`, max bounds otherwise.
