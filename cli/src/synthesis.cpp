@@ -10,6 +10,7 @@
 #include "gotiga/golog/checker.hpp"
 #include "gotiga/golog/pta.hpp"
 #include "gotiga/importers/uppaal_xml.hpp"
+#include "gotiga/models/label_edit.hpp"
 #include "gotiga/mtl2ta/grounding.hpp"
 #include "gotiga/mtl2ta/parser.hpp"
 
@@ -21,12 +22,6 @@ namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
 }
 
 // "a[3]" -> "a", "Train(0).x" stays (locals are not globals anyway).
@@ -71,7 +66,7 @@ SystemParts split_system(const models::Network& platform, const std::string& fil
                       "the platform has no 'system' line naming its processes");
     return parts;
   }
-  parts.declarations = trim(m.prefix().str() + "\n" + m.suffix().str());
+  parts.declarations = models::trimmed(m.prefix().str() + "\n" + m.suffix().str());
   const std::string list = m[1].str();
   if (list.find('<') != std::string::npos)
     diagnostics.error(platform.system.origin,
@@ -96,12 +91,6 @@ std::string fresh_name(const std::string& wanted, const std::set<std::string>& t
     std::string candidate = wanted + "_" + std::to_string(k);
     if (!taken.count(candidate)) return candidate;
   }
-}
-
-void add_update(models::Text& update, const std::string& u) {
-  const std::string old = trim(update.text);
-  update.text = old.empty() ? u : old + ", " + u;
-  update.modified = true;
 }
 
 // Adds one platform model to the plant. `names` holds every template and
@@ -148,13 +137,8 @@ void add_platform(models::Network& plant, std::vector<TemplateOrigin>& origins,
         t.name.origin.file.empty() ? models::SourceLocation{file, 0, 0, "/nta/template"} : t.name.origin,
         "template '" + t.name.text + "' of " + file + " is renamed '" + renamed +
             "': the name is taken by an earlier input");
-    bool is_process = false;
     for (auto& p : parts.processes)
-      if (p == t.name.text) {
-        p = renamed;
-        is_process = true;
-      }
-    (void)is_process;
+      if (p == t.name.text) p = renamed;
     rename_template(t, parts.declarations, renamed);
   }
   for (const auto& t : platform.templates) names.insert(t.name.text);
@@ -175,9 +159,9 @@ void add_platform(models::Network& plant, std::vector<TemplateOrigin>& origins,
     // program_action is the action of the last *program* step
     // (docs/program-interface.md): a platform step is none.
     for (auto& t : platform.templates)
-      for (auto& e : t.edges) add_update(e.assignment, "program_action = ACT_NONE");
+      for (auto& e : t.edges) models::append_update(e.assignment, "program_action = ACT_NONE");
 
-  if (!trim(platform.declarations.text).empty())
+  if (!models::trimmed(platform.declarations.text).empty())
     plant.declarations.text += "\n// ---- platform " + file + "\n" + platform.declarations.text + "\n";
   if (!parts.declarations.empty())
     system_declarations += "// ---- platform " + file + "\n" + parts.declarations + "\n";
@@ -195,7 +179,7 @@ void add_platform(models::Network& plant, std::vector<TemplateOrigin>& origins,
 // controllable program edge leaving a location with invariant `c <= u` gets
 // the guard `c < u` (docs/synthesis.md). The controller can still act in
 // the same instant, right after the end.
-int ends_first_at_the_bound(models::Template& program) {
+void ends_first_at_the_bound(models::Template& program) {
   static const std::regex bound(R"((\bc\d+)\s*<=\s*(\d+))");
   std::map<std::string, std::string> strict;  // location id -> "c0 < 4 && ..."
   for (const auto& l : program.locations) {
@@ -205,16 +189,11 @@ int ends_first_at_the_bound(models::Template& program) {
       g += (g.empty() ? "" : " && ") + (*it)[1].str() + " < " + (*it)[2].str();
     if (!g.empty()) strict[l.id] = g;
   }
-  int guarded = 0;
   for (auto& e : program.edges) {
     auto it = strict.find(e.source);
     if (!e.controllable || it == strict.end()) continue;
-    const std::string old = trim(e.guard.text);
-    e.guard.text = old.empty() ? it->second : it->second + " && (" + old + ")";
-    e.guard.modified = true;
-    ++guarded;
+    models::conjoin_guard(e.guard, it->second);
   }
-  return guarded;
 }
 
 // Identifier atoms of the constraints that are not fluents must be platform globals.

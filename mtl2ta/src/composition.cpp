@@ -4,27 +4,11 @@
 #include <regex>
 #include <set>
 
+#include "gotiga/models/label_edit.hpp"
+
 namespace gotiga::mtl2ta {
 
 namespace {
-
-std::string trim(const std::string& s) {
-  auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return "";
-  auto e = s.find_last_not_of(" \t\r\n");
-  return s.substr(b, e - b + 1);
-}
-
-void add_guard(models::Text& guard, const std::string& g) {
-  std::string old = trim(guard.text);
-  guard.text = old.empty() ? g : g + " && (" + old + ")";
-  guard.modified = true;
-}
-void add_update(models::Text& update, const std::string& u) {
-  std::string old = trim(update.text);
-  update.text = old.empty() ? u : old + ", " + u;
-  update.modified = true;
-}
 
 struct LocationRef {
   std::string process, location, template_name, variable;
@@ -110,16 +94,16 @@ CompositionReport compose_observers(models::Network& plant, ObserverSet observer
     int split = 0;
     for (models::Edge& e : t.edges) {
       ++report.edges_instrumented;
-      add_guard(e.guard, std::string(turn_variable) + " == 0");
+      models::conjoin_guard(e.guard, std::string(turn_variable) + " == 0");
       for (const LocationRef* r : tracked) {
         const models::Location* l = t.find_location_by_name(r->location);
-        add_update(e.assignment, r->variable + " = " + (e.target == l->id ? "true" : "false"));
+        models::append_update(e.assignment, r->variable + " = " + (e.target == l->id ? "true" : "false"));
       }
-      std::string sync = trim(e.synchronisation.text);
+      std::string sync = models::trimmed(e.synchronisation.text);
       if (sync.empty()) {
         e.synchronisation.text = std::string(step_channel) + "!";
         e.synchronisation.modified = true;
-        add_update(e.assignment, std::string(turn_variable) + " = 1");
+        models::append_update(e.assignment, std::string(turn_variable) + " = 1");
       } else if (sync.back() == '!') {
         models::Location mid;
         mid.id = "obs_split_" + t.name.text + "_" + std::to_string(++split);
@@ -135,7 +119,7 @@ CompositionReport compose_observers(models::Network& plant, ObserverSet observer
         second.controllable = false;  // forced, like the observers' chains
         added.push_back(second);
         e.target = mid.id;
-        add_update(e.assignment, std::string(turn_variable) + " = 1");
+        models::append_update(e.assignment, std::string(turn_variable) + " = 1");
         ++report.edges_split;
       }
     }
