@@ -149,9 +149,13 @@ int run_synth(const po::variables_map& vm) {
       if (controller_report.status == "passed" && !controller.file.empty())
         written.push_back(controller.file);
     }
-    game::Strategy shown = plant_states_only(graph, *g, *strategy, omitted);
-    if (strategy_format == "text") strategy_output = synthesis_strategy_text(graph, *g, *strategy).text;
-    if (strategy_format == "json") strategy_output = game::strategy_json(graph, shown);
+    if (strategy_format == "text") {
+      const ReadableStrategy readable = synthesis_strategy_text(graph, *g, *strategy);
+      strategy_output = readable.text;
+      omitted = readable.omitted;
+    }
+    if (strategy_format == "json")
+      strategy_output = game::strategy_json(graph, plant_states_only(graph, *g, *strategy, omitted));
     if (strategy_format == "dot") strategy_output = synthesis_strategy_dot(graph, *g, *strategy);
     if (want_dot) {
       const std::filesystem::path dir = vm["dot"].as<std::string>();

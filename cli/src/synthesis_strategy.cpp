@@ -3,6 +3,8 @@
 #include <map>
 #include <set>
 
+#include "gotiga/exporters/dot.hpp"
+
 namespace gotiga::cli {
 
 namespace lang = models::language;
@@ -136,15 +138,6 @@ ReadableStrategy synthesis_strategy_text(solver::ZoneGraph& graph, const Synthes
 
 namespace {
 
-std::string dot_quote(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
 // " | " separated state line -> one part per line.
 std::string dot_lines(const std::string& line) {
   std::string out;
@@ -186,13 +179,14 @@ std::string synthesis_strategy_dot(solver::ZoneGraph& graph, const SynthesisGame
   std::string out =
       "digraph strategy {\n  rankdir=TB;\n  node [shape=box, fontsize=10];\n  edge [fontsize=9];\n";
   out += "  label=" +
-         dot_quote(controller ? "Strategy of the controller (dashed: the environment, forced)"
-                              : "Counter-strategy of the environment") +
+         exporters::dot_quoted(controller ? "Strategy of the controller (dashed: the environment, forced)"
+                                          : "Counter-strategy of the environment") +
          ";\n";
   std::set<solver::DiscreteId> drawn;
   auto node = [&](solver::DiscreteId d, const std::string& extra) {
     if (!drawn.insert(d).second) return;
-    out += "  s" + std::to_string(d) + " [label=" + dot_quote(dot_lines(state_line(graph, g, d)) + extra) +
+    out += "  s" + std::to_string(d) +
+           " [label=" + exporters::dot_quoted(dot_lines(state_line(graph, g, d)) + extra) +
            (plant.count(d) ? "" : ", style=rounded, peripheries=2") + "];\n";
   };
   for (const auto& s : shown.states) {
@@ -213,7 +207,7 @@ std::string synthesis_strategy_dot(solver::ZoneGraph& graph, const SynthesisGame
       const solver::DiscreteId target = next_plant_state(t.target);
       node(target, "");
       out += "  s" + std::to_string(s.discrete) + " -> s" + std::to_string(target) +
-             " [label=" + dot_quote(moves + "\nwhen " + game::federation_text(graph, r.zone)) +
+             " [label=" + exporters::dot_quoted(moves + "\nwhen " + game::federation_text(graph, r.zone)) +
              (t.controllable ? "" : ", style=dashed") + "];\n";
     }
   }

@@ -9,9 +9,7 @@
 
 namespace gotiga::exporters {
 
-namespace {
-
-std::string quoted(const std::string& s) {
+std::string dot_quoted(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
     switch (c) {
@@ -32,6 +30,8 @@ std::string quoted(const std::string& s) {
   }
   return out + "\"";
 }
+
+namespace {
 
 std::string one_line(const std::string& s) {
   std::string out;
@@ -59,20 +59,20 @@ std::string to_dot(const models::Network& network, const DotOptions& options) {
     if (!options.only_template.empty() && tname != options.only_template) continue;
     const std::string prefix = tname + ".";
     out.append("  subgraph cluster_").append(std::to_string(cluster++)).append(" {\n    label=");
-    out.append(quoted(tname)).append(";\n");
+    out.append(dot_quoted(tname)).append(";\n");
     for (const auto& l : t.locations) {
       std::string label = l.name ? one_line(l.name->text) : std::string();
       if (l.committed) label += label.empty() ? "C" : " (C)";
       if (l.urgent) label += label.empty() ? "U" : " (U)";
       if (!l.invariant.empty()) label.append("\n").append(one_line(l.invariant.text));
-      std::string attrs = std::string("label=").append(quoted(label));
+      std::string attrs = std::string("label=").append(dot_quoted(label));
       if (l.id == t.initial) attrs += ", peripheries=2";
       if (l.committed) attrs += ", style=filled, fillcolor=lightgrey";
       if (l.urgent) attrs += ", style=filled, fillcolor=lightyellow";
-      out += "    " + quoted(prefix + l.id) + " [" + attrs + "];\n";
+      out += "    " + dot_quoted(prefix + l.id) + " [" + attrs + "];\n";
     }
     for (const auto& b : t.branchpoints)
-      out += "    " + quoted(prefix + b.id) + " [shape=point, width=0.1];\n";
+      out += "    " + dot_quoted(prefix + b.id) + " [shape=point, width=0.1];\n";
     for (const auto& e : t.edges) {
       std::string label;
       auto add = [&](const models::Text& text) {
@@ -85,9 +85,10 @@ std::string to_dot(const models::Network& network, const DotOptions& options) {
       add(e.synchronisation);
       add(e.assignment);
       add(e.probability);
-      std::string attrs = std::string("label=").append(quoted(label));
+      std::string attrs = std::string("label=").append(dot_quoted(label));
       if (!e.controllable) attrs += ", style=dashed";
-      out += "    " + quoted(prefix + e.source) + " -> " + quoted(prefix + e.target) + " [" + attrs + "];\n";
+      out += "    " + dot_quoted(prefix + e.source) + " -> " + dot_quoted(prefix + e.target) + " [" + attrs +
+             "];\n";
     }
     out += "  }\n";
   }
