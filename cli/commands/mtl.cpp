@@ -11,6 +11,7 @@
 #include <string>
 
 #include "gotiga/cli/command.hpp"
+#include "gotiga/cli/model_input.hpp"
 #include "gotiga/cli/mtl_vocabulary.hpp"
 #include "gotiga/exporters/dot.hpp"
 #include "gotiga/exporters/uppaal_xml.hpp"
@@ -24,10 +25,6 @@
 
 namespace gotiga::cli {
 namespace {
-
-void print_diagnostics(const models::Diagnostics& diagnostics) {
-  for (const auto& d : diagnostics.all()) std::cerr << d.format() << "\n";
-}
 
 // Identifier atoms must be fluents or globals of the platform.
 void check_against_platform(const std::vector<mtl2ta::Constraint>& constraints,
@@ -45,19 +42,6 @@ void check_against_platform(const std::vector<mtl2ta::Constraint>& constraints,
     }
   models::Network copy = platform;  // location atoms {P.l} are resolved (and checked) by the composition
   mtl2ta::compose_observers(copy, set, diagnostics);
-}
-
-std::string json_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (c == '\n') {
-      out += "\\n";
-      continue;
-    }
-    out += c;
-  }
-  return out;
 }
 
 int run_mtl(const po::variables_map& vm) {
@@ -102,18 +86,18 @@ int run_mtl(const po::variables_map& vm) {
     j << "{\"constraints\": [";
     for (std::size_t i = 0; i < set.observers.size(); ++i) {
       const auto& o = set.observers[i];
-      j << (i ? ", " : "") << "{\"name\": \"" << json_escape(o.constraint_name) << "\", \"template\": \""
+      j << (i ? ", " : "") << "{\"name\": " << json_quote(o.constraint_name) << ", \"template\": \""
         << o.template_name << "\", \"rows\": [";
       for (std::size_t r = 0; r < o.fragment_rows.size(); ++r)
-        j << (r ? ", " : "") << "\"" << json_escape(o.fragment_rows[r]) << "\"";
+        j << (r ? ", " : "") << json_quote(o.fragment_rows[r]);
       j << "], \"clocks\": " << o.clocks << ", \"locations\": " << o.location_count()
         << ", \"edges\": " << o.edge_count() << ", \"max_constant\": " << o.max_constant
         << ", \"violated\": \"" << o.violated_variable << "\", \"pending\": \"" << o.pending_variable
         << "\"}";
     }
-    j << "], \"error_predicate\": \"" << json_escape(set.error_predicate()) << "\", \"settled_predicate\": \""
-      << json_escape(set.settled_predicate()) << "\", \"query\": \""
-      << json_escape(mtl2ta::synthesis_query(set)) << "\"}";
+    j << "], \"error_predicate\": " << json_quote(set.error_predicate())
+      << ", \"settled_predicate\": " << json_quote(set.settled_predicate())
+      << ", \"query\": " << json_quote(mtl2ta::synthesis_query(set)) << "}";
     std::cout << j.str() << "\n";
     return exit_success;
   }
