@@ -209,3 +209,52 @@ TEST(LocalClockBounds, BroadcastReceiverGuardCountsBothWays) {
     for (auto e : {solver::Extrapolation::lu_bounds, solver::Extrapolation::max_bounds})
       EXPECT_EQ(verdicts(*m, with_bounds(e, l)), "SN") << "local " << l;
 }
+
+namespace {
+// CSMA/CD as in bench/solver/gen_families.py (TChecker's csmacd): the stations receive busy? and
+// cd[id]? on binary channels with upper-bound guards only.
+std::unique_ptr<LoadedModel> csma(int n, const std::vector<std::string>& queries) {
+  Tmpl bus{"Bus",
+           "clock y;",
+           {{"Idle"}, {"Active"}, {"Collision", "y < SIGMA"}, {"Loop", "", false, true}},
+           {{"Idle", "Active", "", "begin?", "y = 0"},
+            {"Active", "Collision", "y < SIGMA", "begin?", "y = 0"},
+            {"Active", "Active", "y >= SIGMA", "busy!"},
+            {"Active", "Idle", "", "end?", "y = 0"},
+            {"Collision", "Loop", "y < SIGMA", "", "j = 1"},
+            {"Loop", "Idle", "j == N + 1 && y < SIGMA", "", "y = 0, j = 1"},
+            {"Loop", "Loop", "j <= N", "cd[j]!", "j = j + 1"}}};
+  Tmpl station{"Station",
+               "clock x;",
+               {{"Wait"}, {"Start", "x <= LAMBDA"}, {"Retry", "x < 2 * SIGMA"}},
+               {{"Wait", "Start", "", "begin!", "x = 0"},
+                {"Wait", "Retry", "", "busy?", "x = 0"},
+                {"Wait", "Wait", "", "cd[id]?", "x = 0"},
+                {"Wait", "Retry", "", "cd[id]?", "x = 0"},
+                {"Start", "Wait", "x == LAMBDA", "end!", "x = 0"},
+                {"Start", "Retry", "x < SIGMA", "cd[id]?", "x = 0"},
+                {"Retry", "Start", "x < 2 * SIGMA", "begin!", "x = 0"},
+                {"Retry", "Retry", "x < 2 * SIGMA", "busy?", "x = 0"},
+                {"Retry", "Retry", "x < 2 * SIGMA", "cd[id]?", "x = 0"}},
+               "const id_t id"};
+  return model("const int N = " + std::to_string(n) +
+                   ";\nconst int LAMBDA = 808;\nconst int SIGMA = 26;\ntypedef int[1,N] id_t;\n"
+                   "chan begin, busy, end;\nchan cd[N + 1];\nint[1,N+1] j = 1;",
+               {bus, station}, "system Bus, Station;", queries);
+}
+}  // namespace
+
+TEST(LocalClockBounds, BinaryReceiverGuardIsOnlyAnUpperBound) {
+  // Only a broadcast receiver's guard is ever used negated. A station waiting in Retry compares x
+  // only from above (x < 2 * SIGMA), so L(x) = −∞ there and Extra_LU+ forgets x's upper bounds.
+  auto m =
+      csma(3, {"E<> false", "E<> Bus.Collision", "E<> Bus.Active && Station(1).Start && Station(2).Start",
+               "E<> Bus.Idle && Station(1).Retry && Station(2).Retry && Station(3).Retry",
+               "A[] Station(1).Retry imply Station(1).x < 52"});
+  const auto whole = check(*m, 0, with_bounds(solver::Extrapolation::lu_bounds, true));
+  // TChecker's covering reachability (tck-reach -a covreach) stores 70 zones for this model.
+  EXPECT_EQ(whole.statistics.stored, 70u);
+  for (bool l : {true, false})
+    for (auto e : {solver::Extrapolation::lu_bounds, solver::Extrapolation::max_bounds})
+      EXPECT_EQ(verdicts(*m, with_bounds(e, l)), "NSNSS") << "local " << l;
+}

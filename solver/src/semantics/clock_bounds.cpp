@@ -167,6 +167,19 @@ void ClockBoundsAnalysis::add_reset(const lang::UpdateStep& step) {
   raise(upper_, constant_clock(step.clock), clamp_constant(c));
 }
 
+bool ClockBoundsAnalysis::may_receive_broadcast(const lang::Synchronisation& sync) const {
+  if (sync.direction != lang::Synchronisation::Direction::receive) return false;
+  const auto& channels = system_.channels;
+  if (sync.channel.constant) {
+    const auto c = *sync.channel.constant;
+    return c < 0 || static_cast<std::size_t>(c) >= channels.size() ||
+           channels[static_cast<std::size_t>(c)].broadcast;
+  }
+  // A computed channel (array index from a parameter, selection or variable): any broadcast channel may be
+  // meant.
+  return std::any_of(channels.begin(), channels.end(), [](const lang::Channel& c) { return c.broadcast; });
+}
+
 void ClockBoundsAnalysis::compute_local(const std::vector<const lang::Constraint*>& extra) {
   const std::size_t dim = dimension_;
   extra_lower_.assign(dim, minus_infinity);
@@ -201,10 +214,7 @@ void ClockBoundsAnalysis::compute_local(const std::vector<const lang::Constraint
     std::vector<std::vector<std::size_t>> incoming(locations);
     for (std::size_t e = 0; e < proc.edges.size(); ++e) {
       const auto& edge = proc.edges[e];
-      // A broadcast receiver's guard is also used complemented (receiver not
-      // taking part), which turns upper into lower bounds: count both ways.
-      add_at(static_cast<std::size_t>(edge.source), edge.guard,
-             edge.sync.direction == lang::Synchronisation::Direction::receive);
+      add_at(static_cast<std::size_t>(edge.source), edge.guard, may_receive_broadcast(edge.sync));
       incoming[static_cast<std::size_t>(edge.target)].push_back(e);
       for (const auto& step : edge.update.steps) {
         if (step.kind != lang::UpdateStep::Kind::clock_reset) continue;

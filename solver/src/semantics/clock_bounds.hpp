@@ -27,6 +27,10 @@ class ClockBoundsAnalysis {
   // bound (predicates that may be used negated).
   void add(const models::language::Constraint& constraint, bool both_ways);
   void add_reset(const models::language::UpdateStep& step);
+  // Whether an edge with this synchronisation may be a broadcast receiver,
+  // whose guard is also used complemented (receiver not taking part), turning
+  // its upper bounds into lower bounds. Binary receivers are not.
+  bool may_receive_broadcast(const models::language::Synchronisation& sync) const;
 
   const std::vector<std::int32_t>& lower() const { return lower_; }
   const std::vector<std::int32_t>& upper() const { return upper_; }

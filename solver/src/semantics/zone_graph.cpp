@@ -75,9 +75,7 @@ void ZoneGraph::compute_clock_bounds(const ZoneGraphOptions& options) {
   for (const auto& p : system_.processes) {
     for (const auto& l : p.locations) analysis.add(l.invariant, false);
     for (const auto& e : p.edges) {
-      // A broadcast receiver's guard is also used complemented (receiver not
-      // taking part), which turns upper into lower bounds: count both ways.
-      analysis.add(e.guard, e.sync.direction == lang::Synchronisation::Direction::receive);
+      analysis.add(e.guard, analysis.may_receive_broadcast(e.sync));
       for (const auto& step : e.update.steps)
         if (step.kind == lang::UpdateStep::Kind::clock_reset) analysis.add_reset(step);
     }
