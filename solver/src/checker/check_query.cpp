@@ -53,6 +53,9 @@ CheckResult check_query(const lang::CheckedSystem& system, const lang::CheckedQu
                                                                 : Extrapolation::lu_bounds);
   graph_options.extra_constraints = {&query.p, &query.q};
   graph_options.local_bounds = options.local_bounds;
+  // E<> and A[] expand each stored zone once; TChecker-sized memory needs the
+  // transitions recomputed rather than cached for every discrete state.
+  graph_options.cache_transitions = query.kind != K::E_reach && query.kind != K::A_safety;
   ZoneGraph graph(system, graph_options);
   detail::SearchMonitor monitor(options);
 

@@ -12,15 +12,19 @@ using zones::Federation;
 
 namespace {
 
+constexpr std::uint32_t no_node = UINT32_MAX;
+
 struct Node {
   DiscreteId discrete;
   std::uint32_t parent;
   std::uint32_t transition;
-  bool covered = false;  // replaced in the passed list by a larger zone
-  DBM zone;
+  std::uint32_t next_passed = no_node;  // next live node of the same discrete state
+  bool covered = false;                 // replaced in the passed list by a larger zone
+  bool expanded = false;                // its successors were computed (it may be a parent)
+  DBM zone;                             // released once covered, unless a trace may need it
 };
 
-constexpr std::uint32_t no_parent = UINT32_MAX;
+constexpr std::uint32_t no_parent = no_node;
 
 // One pass over both (non-empty, canonical) matrices: -1 new ⊆ old, 1 old ⊂ new, 0 neither.
 int compare(const DBM& fresh, const DBM& old) {
@@ -58,7 +62,7 @@ ReachabilityResult find_reachable(ZoneGraph& graph, const GoalFunction& goal_in,
                                   SearchMonitor& monitor) {
   ReachabilityResult result;
   std::vector<Node> nodes;
-  std::vector<std::vector<std::uint32_t>> passed;  // per discrete id: live nodes
+  std::vector<std::uint32_t> passed;  // per discrete id: first live node (a list through next_passed)
   std::deque<std::uint32_t> waiting;
   const std::size_t zone_bytes = sizeof(Node) + 4u * graph.dimension() * graph.dimension();
   std::size_t stored = 0;
@@ -73,27 +77,27 @@ ReachabilityResult find_reachable(ZoneGraph& graph, const GoalFunction& goal_in,
   };
   // Inserts unless covered; returns the node index or no_parent.
   auto insert = [&](DiscreteId d, DBM zone, std::uint32_t parent, std::uint32_t transition) -> std::uint32_t {
-    if (d >= passed.size()) passed.resize(graph.store().size());
-    auto& list = passed[d];
-    std::size_t keep = 0;
-    bool covered = false;
-    for (std::size_t k = 0; k < list.size(); ++k) {
-      const std::uint32_t other = list[k];
-      const int c = covered ? 0 : compare(zone, nodes[other].zone);
-      if (c < 0) {
-        covered = true;  // keep the rest of the list as it is
-      } else if (c > 0) {
-        nodes[other].covered = true;
+    if (d >= passed.size()) passed.resize(graph.store().size(), no_node);
+    // The live zones of a state are an antichain: a covered zone removes nothing.
+    for (std::uint32_t* link = &passed[d]; *link != no_node;) {
+      Node& old = nodes[*link];
+      const int c = compare(zone, old.zone);
+      if (c < 0) return no_parent;
+      if (c > 0) {
+        old.covered = true;
+        // Only a trace reads a parent's zone again; a node never expanded is no parent.
+        if (!old.expanded || !options.want_trace) {
+          DBM released(std::move(old.zone));
+        }
         --stored;
+        *link = old.next_passed;
         continue;
       }
-      list[keep++] = other;
+      link = &old.next_passed;
     }
-    list.resize(keep);
-    if (covered) return no_parent;
     const auto index = static_cast<std::uint32_t>(nodes.size());
-    nodes.push_back({d, parent, transition, false, std::move(zone)});
-    list.push_back(index);
+    nodes.push_back({d, parent, transition, passed[d], false, false, std::move(zone)});
+    passed[d] = index;
     ++stored;
     return index;
   };
@@ -125,14 +129,14 @@ ReachabilityResult find_reachable(ZoneGraph& graph, const GoalFunction& goal_in,
       waiting.pop_back();
     }
     if (nodes[index].covered) continue;
+    nodes[index].expanded = true;
     ++explored;
     monitor.tick(explored, waiting.size(), stored, stored * zone_bytes + graph.memory_bytes());
     const DiscreteId d = nodes[index].discrete;
     const DBM zone = nodes[index].zone;
     graph.successors(d, zone, successors);
-    const auto& transitions = graph.transitions(d);
     for (auto& s : successors) {
-      const DiscreteId target_state = transitions[s.transition].target;
+      const DiscreteId target_state = s.target;
       const auto child = insert(target_state, std::move(s.zone), index, s.transition);
       if (child == no_parent) continue;
       Federation g = goal_in(target_state, nodes[child].zone);

@@ -8,21 +8,13 @@
 #include <sstream>
 
 #include "semantics/clock_bounds.hpp"
+#include "semantics/zone_interner.hpp"
 
 namespace gotiga::solver {
 
 using zones::Bound;
 using zones::DBM;
 using zones::Federation;
-
-struct ZoneGraph::DiscreteInfo {
-  bool transitions_computed = false;
-  bool delay_allowed = true;
-  bool committed = false;
-  DBM invariant;
-  std::vector<Transition> transitions;
-  explicit DiscreteInfo(std::uint32_t dimension) : invariant(DBM::universal(dimension)) {}
-};
 
 namespace {
 
@@ -53,6 +45,10 @@ ZoneGraph::ZoneGraph(const lang::CheckedSystem& system, ZoneGraphOptions options
     : system_(system),
       dimension_(static_cast<std::uint32_t>(std::max(1, system.clock_count()))),
       extrapolation_(options.extrapolation),
+      cache_transitions_(options.cache_transitions),
+      has_urgent_channels_(std::any_of(system.channels.begin(), system.channels.end(),
+                                       [](const lang::Channel& c) { return c.urgent; })),
+      shared_zones_(std::make_unique<ZoneInterner>()),
       store_(system.processes.size(), system.variables.size()),
       evaluator_(system.program) {
   if (!system.unanalysed.empty()) {
@@ -103,12 +99,13 @@ lang::EvaluationContext ZoneGraph::context(DiscreteId state, const std::int32_t*
 }
 
 ZoneGraph::DiscreteInfo& ZoneGraph::info(DiscreteId state) {
-  if (state >= infos_.size()) infos_.resize(store_.size());
-  auto& slot = infos_[state];
-  if (slot) return *slot;
-  slot = std::make_unique<DiscreteInfo>(dimension_);
-  info_bytes_ += sizeof(DiscreteInfo) + 4u * dimension_ * dimension_;
-  DiscreteInfo& inf = *slot;
+  if (state >= infos_.size()) {
+    info_bytes_ += (store_.size() - infos_.size()) * sizeof(DiscreteInfo);
+    infos_.resize(store_.size());  // a deque: references to the others stay valid
+  }
+  DiscreteInfo& inf = infos_[state];
+  if (inf.invariant) return inf;
+  DBM invariant = DBM::universal(dimension_);
   const auto locs = store_.locations(state);
   bool urgent = false;
   for (std::size_t p = 0; p < system_.processes.size(); ++p) {
@@ -130,22 +127,36 @@ ZoneGraph::DiscreteInfo& ZoneGraph::info(DiscreteId state) {
                            loc.name + " is not convex in state " + describe_discrete(state) +
                            " (disjunctions of clock constraints are not supported in invariants)");
     if (f.is_empty()) {
-      inf.invariant.set_empty();
+      invariant.set_empty();
     } else {
-      inf.invariant.intersect(f.zones().front());
+      invariant.intersect(f.zones().front());
     }
   }
+  inf.invariant = shared_zones_->intern(std::move(invariant));
   inf.delay_allowed = !urgent;
+  inf.urgency_known = !has_urgent_channels_;
   return inf;
 }
 
 const DBM& ZoneGraph::invariant(DiscreteId state) {
-  return info(state).invariant;
+  return *info(state).invariant;
 }
 
 bool ZoneGraph::delay_allowed(DiscreteId state) {
-  transitions(state);  // urgent channels are known once the transitions are
-  return info(state).delay_allowed;
+  DiscreteInfo& inf = info(state);
+  if (!inf.urgency_known) {
+    // Enabled urgent channels are known once the transitions are. Without the
+    // cache they go to a scratch list, so that the most recent state's list
+    // (which the caller may be iterating) stays intact.
+    if (cache_transitions_) {
+      transitions(state);
+    } else {
+      std::vector<Transition> scratch;
+      compute_transitions(state, inf, scratch);
+      inf.urgency_known = true;
+    }
+  }
+  return inf.delay_allowed;
 }
 
 bool ZoneGraph::committed(DiscreteId state) {
@@ -272,12 +283,30 @@ Federation ZoneGraph::evaluate_node(const lang::Constraint& c, std::int32_t node
 
 const std::vector<Transition>& ZoneGraph::transitions(DiscreteId state) {
   DiscreteInfo& inf = info(state);
-  if (!inf.transitions_computed) {
-    compute_transitions(state, inf);
-    // compute_transitions may have grown infos_; `inf` lives on the heap.
-    inf.transitions_computed = true;
+  // compute_transitions may grow infos_ and cached_transitions_ (deques: `inf` and the lists stay put).
+  if (!cache_transitions_) {
+    if (recent_state_ != state) {
+      recent_transitions_.clear();
+      recent_state_ = no_state;
+      compute_transitions(state, inf, recent_transitions_);
+      recent_state_ = state;
+      inf.urgency_known = true;
+    }
+    return recent_transitions_;
   }
-  return inf.transitions;
+  if (state >= cached_transitions_.size()) cached_transitions_.resize(store_.size());
+  std::vector<Transition>& cached = cached_transitions_[state];
+  if (!inf.transitions_computed) {
+    compute_transitions(state, inf, cached);
+    cached.shrink_to_fit();  // kept for the graph's lifetime
+    info_bytes_ += sizeof(cached);
+    for (const Transition& t : cached)
+      info_bytes_ += sizeof(Transition) + t.edges.size() * sizeof(EdgeInstance) +
+                     t.resets.size() * sizeof(lang::ClockReset);
+    inf.transitions_computed = true;
+    inf.urgency_known = true;
+  }
+  return cached;
 }
 
 namespace {
@@ -290,7 +319,7 @@ struct Candidate {
 };
 }  // namespace
 
-void ZoneGraph::compute_transitions(DiscreteId state, DiscreteInfo& inf) {
+void ZoneGraph::compute_transitions(DiscreteId state, DiscreteInfo& inf, std::vector<Transition>& out) {
   using Dir = lang::Synchronisation::Direction;
   // Copies: interning targets may move the store's storage.
   const auto locs_span = store_.locations(state);
@@ -381,26 +410,24 @@ void ZoneGraph::compute_transitions(DiscreteId state, DiscreteInfo& inf) {
                                  std::to_string(r.value) + ") in transition " + describe_edge(edges.front()));
     const DiscreteId target = store_.intern(new_locations, new_variables);
     if (invariant(target).is_empty()) return;  // discrete part of the target invariant is false
-    Transition t(dimension_);
+    Transition t;
     t.source = state;
     t.target = target;
     t.edges = std::move(edges);
     t.channel = channel;
     t.broadcast = broadcast;
     t.controllable = controllable;
-    t.guard = std::move(guard);
+    t.guard = shared_zones_->intern(std::move(guard));
     t.resets = resets;
     if (channel >= 0 && system_.channels[static_cast<std::size_t>(channel)].urgent) {
-      for (const auto& g : t.guard)
+      for (const auto& g : *t.guard)
         if (!(g == DBM::universal(dimension_)))
           throw ModelError({}, "clock guard on an edge synchronising on urgent channel '" +
                                    system_.channels[static_cast<std::size_t>(channel)].name + "' (" +
                                    describe_transition(t) + "); UPPAAL forbids this");
       inf.delay_allowed = false;
     }
-    info_bytes_ += sizeof(Transition) + t.edges.size() * sizeof(EdgeInstance) +
-                   t.guard.size() * 4u * dimension_ * dimension_;
-    inf.transitions.push_back(std::move(t));
+    out.push_back(std::move(t));
   };
 
   for (const auto& c : internal) emit({&c}, c.guard, -1, false);
@@ -463,7 +490,7 @@ void ZoneGraph::compute_transitions(DiscreteId state, DiscreteInfo& inf) {
 Federation ZoneGraph::post(const Transition& t, const DBM& zone, bool delay_and_extrapolate) {
   Federation result(dimension_);
   const DBM& inv = invariant(t.target);
-  for (const DBM& g : t.guard) {
+  for (const DBM& g : *t.guard) {
     DBM z = zone;
     if (!z.intersect(g)) continue;
     for (const auto& r : t.resets) z.reset(static_cast<std::uint32_t>(r.clock), r.value);
@@ -479,18 +506,18 @@ void ZoneGraph::successors(DiscreteId state, const DBM& zone, std::vector<Succes
   const auto& ts = transitions(state);
   for (std::uint32_t k = 0; k < ts.size(); ++k) {
     const Transition& t = ts[k];
-    if (t.guard.size() != 1) {
+    if (t.guard->size() != 1) {
       Federation f = post(t, zone);
-      for (const DBM& z : f) out.push_back({k, z});
+      for (const DBM& z : f) out.push_back({k, t.target, z});
       continue;
     }
     // The usual case (a convex guard) without a temporary federation.
     DBM z = zone;
-    if (!z.intersect(t.guard.zones().front())) continue;
+    if (!z.intersect(t.guard->zones().front())) continue;
     for (const auto& r : t.resets) z.reset(static_cast<std::uint32_t>(r.clock), r.value);
     if (!z.intersect(invariant(t.target))) continue;
     close_forward(t.target, z);
-    out.push_back({k, std::move(z)});
+    out.push_back({k, t.target, std::move(z)});
   }
 }
 
@@ -534,7 +561,7 @@ Federation ZoneGraph::predecessor(const Transition& t, const Federation& target)
     x.constrain(0, c, Bound::weak(-v));
     x.free(c);
   }
-  x.intersect(t.guard);
+  x.intersect(*t.guard);
   x.intersect(invariant(t.source));
   return x;
 }
@@ -634,7 +661,7 @@ void ZoneGraph::fail_in_edge(const lang::EvaluationError& error, DiscreteId stat
 }
 
 std::size_t ZoneGraph::memory_bytes() const {
-  return store_.memory_bytes() + info_bytes_;
+  return store_.memory_bytes() + info_bytes_ + shared_zones_->memory_bytes();
 }
 
 }  // namespace gotiga::solver

@@ -22,6 +22,7 @@
 // See docs/model-checking.md for the exact semantics.
 
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <span>
 #include <stdexcept>
@@ -40,6 +41,7 @@ namespace gotiga::solver {
 namespace lang = models::language;
 
 class ClockBoundsAnalysis;
+class ZoneInterner;
 
 // A run-time error of the model (range, index, division), with the edge and
 // the state in the message; or a construct the symbolic semantics refuses.
@@ -67,6 +69,11 @@ struct ZoneGraphOptions {
   // Per-location bounds (static analysis per process location; −∞ for clocks
   // not compared before their next reset); false: one global bound per clock.
   bool local_bounds = true;
+  // false: only the transitions of the state most recently asked for are kept
+  // (for a search that expands each zone once, where the cache would cost more
+  // memory than the recomputation costs time). transitions() references are
+  // then valid only until transitions() is called for another state.
+  bool cache_transitions = true;
 };
 
 struct EdgeInstance {
@@ -82,11 +89,11 @@ struct Transition {
   std::vector<EdgeInstance> edges;  // sender (or the single edge) first, then receivers in process order
   std::int32_t channel = -1;        // -1 for internal edges
   bool broadcast = false;
-  bool controllable = true;              // all participating edges controllable
-  zones::Federation guard;               // clock part of the guards (non-empty)
+  bool controllable = true;  // all participating edges controllable
+  // Clock part of the guards (non-empty); one copy shared by equal guards,
+  // owned by the graph.
+  const zones::Federation* guard = nullptr;
   std::vector<lang::ClockReset> resets;  // in execution order
-
-  explicit Transition(std::uint32_t dimension) : guard(dimension) {}
 };
 
 struct SymbolicState {
@@ -96,7 +103,8 @@ struct SymbolicState {
 
 struct Successor {
   std::uint32_t transition;  // index in transitions(source)
-  zones::DBM zone;           // of the target discrete state transitions(source)[transition].target
+  DiscreteId target;         // transitions(source)[transition].target
+  zones::DBM zone;           // of the target
 };
 
 class ZoneGraph {
@@ -123,8 +131,9 @@ class ZoneGraph {
   SymbolicState initial();
   DiscreteId initial_discrete();
 
-  // All discretely enabled transitions of a discrete state (cached; the
-  // reference stays valid as long as the graph lives).
+  // All discretely enabled transitions of a discrete state (cached: the
+  // reference stays valid as long as the graph lives; see
+  // ZoneGraphOptions::cache_transitions for the uncached mode).
   const std::vector<Transition>& transitions(DiscreteId state);
   // Forward successors of a delay-closed zone of `state`.
   void successors(DiscreteId state, const zones::DBM& zone, std::vector<Successor>& out);
@@ -179,9 +188,16 @@ class ZoneGraph {
   std::size_t memory_bytes() const;
 
  private:
-  struct DiscreteInfo;
+  // Computed once per discrete state (a complete type: kept in a deque).
+  struct DiscreteInfo {
+    const zones::DBM* invariant = nullptr;  // shared (ZoneInterner); null until computed
+    bool transitions_computed = false;      // cached in cached_transitions_
+    bool urgency_known = false;             // delay_allowed accounts for enabled urgent channels
+    bool delay_allowed = true;
+    bool committed = false;
+  };
   DiscreteInfo& info(DiscreteId state);
-  void compute_transitions(DiscreteId state, DiscreteInfo& info);
+  void compute_transitions(DiscreteId state, DiscreteInfo& info, std::vector<Transition>& out);
   lang::EvaluationContext context(DiscreteId state, const std::int32_t* bindings) const;
   zones::Federation evaluate_node(const lang::Constraint& c, std::int32_t node, DiscreteId state, bool negate,
                                   const zones::DBM* zone, const std::int32_t* bindings);
@@ -193,15 +209,22 @@ class ZoneGraph {
   const lang::CheckedSystem& system_;
   std::uint32_t dimension_;
   Extrapolation extrapolation_;
+  bool cache_transitions_;
+  bool has_urgent_channels_;
   bool diagonal_ = false;
   std::vector<std::int32_t> lower_, upper_, maximal_;
   std::unique_ptr<ClockBoundsAnalysis> bounds_;
+  std::unique_ptr<ZoneInterner> shared_zones_;  // invariants and guards
   std::vector<std::int32_t> local_lower_, local_upper_, local_maximal_;
   DiscreteStore store_;
   lang::Evaluator evaluator_;
-  std::vector<std::unique_ptr<DiscreteInfo>> infos_;
+  std::deque<DiscreteInfo> infos_;                          // per discrete state
+  std::deque<std::vector<Transition>> cached_transitions_;  // per discrete state, when caching
   std::size_t info_bytes_ = 0;
   std::vector<std::int32_t> scratch_locations_, scratch_variables_;
+  static constexpr DiscreteId no_state = UINT32_MAX;
+  DiscreteId recent_state_ = no_state;  // uncached mode: whose transitions recent_transitions_ holds
+  std::vector<Transition> recent_transitions_;
 };
 
 }  // namespace gotiga::solver
