@@ -15,6 +15,7 @@ import argparse
 import glob
 import os
 import re
+import signal
 import subprocess
 import time
 
@@ -22,14 +23,19 @@ import time
 def measure(command, timeout):
     """Runs command under /usr/bin/time; returns (stdout, seconds, peak KiB) or None on timeout."""
     start = time.monotonic()
+    # A session of its own, so that a timeout kills the tool and not only /usr/bin/time (a tool left
+    # running would load the machine for every later measurement).
+    p = subprocess.Popen(["/usr/bin/time", "-f", "PEAK_KB=%M"] + command, stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, text=True, start_new_session=True)
     try:
-        p = subprocess.run(["/usr/bin/time", "-f", "PEAK_KB=%M"] + command, capture_output=True, text=True,
-                           timeout=timeout)
+        stdout, stderr = p.communicate(timeout=timeout)
     except subprocess.TimeoutExpired:
+        os.killpg(p.pid, signal.SIGKILL)
+        p.communicate()
         return None
     seconds = time.monotonic() - start
-    m = re.search(r"PEAK_KB=(\d+)", p.stderr)
-    return p.stdout, seconds, int(m.group(1)) if m else 0
+    m = re.search(r"PEAK_KB=(\d+)", stderr)
+    return stdout, seconds, int(m.group(1)) if m else 0
 
 
 def run_gotiga(gotiga, model, timeout):

@@ -61,7 +61,7 @@ GoalFunction predicate_goal(ZoneGraph& graph, const models::language::Constraint
 ReachabilityResult find_reachable(ZoneGraph& graph, const GoalFunction& goal_in, const CheckOptions& options,
                                   SearchMonitor& monitor) {
   ReachabilityResult result;
-  std::vector<Node> nodes;
+  std::deque<Node> nodes;  // grows without copying (a vector would briefly hold twice the nodes)
   std::vector<std::uint32_t> passed;  // per discrete id: first live node (a list through next_passed)
   std::deque<std::uint32_t> waiting;
   const std::size_t zone_bytes = sizeof(Node) + 4u * graph.dimension() * graph.dimension();
