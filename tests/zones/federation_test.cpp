@@ -101,6 +101,19 @@ TEST(Federation, ReduceMergesAdjacentZones) {
   g.append(interval(Bound::strict(-1), Bound::weak(2)));
   g.reduce();
   EXPECT_EQ(g.size(), 2u);
+  // Closures apart: [0,1] ∪ [2,3] is rejected before the exact test; it stays two zones.
+  Federation h(2);
+  h.append(interval(Bound::weak(0), Bound::weak(1)));
+  h.append(interval(Bound::weak(-2), Bound::weak(3)));
+  h.reduce();
+  EXPECT_EQ(h.size(), 2u);
+  // Touching closures with the shared point on one side only: [0,1) ∪ [1,2] = [0,2].
+  Federation k(2);
+  k.append(interval(Bound::weak(0), Bound::strict(1)));
+  k.append(interval(Bound::weak(-1), Bound::weak(2)));
+  k.reduce();
+  ASSERT_EQ(k.size(), 1u);
+  EXPECT_EQ(k.zones()[0], interval(Bound::weak(0), Bound::weak(2)));
 }
 
 TEST(FederationProperty, UnionIntersectionSubtraction) {

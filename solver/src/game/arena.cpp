@@ -12,8 +12,8 @@ using zones::DBM;
 using zones::Federation;
 namespace lang = models::language;
 
-Arena::Arena(ZoneGraph& graph, const Objective& objective, const SolverOptions& options)
-    : graph_(graph), objective_(objective), options_(options) {
+Arena::Arena(ZoneGraph& graph, const Objective& objective, const SolverOptions& options, bool cover_included)
+    : graph_(graph), objective_(objective), options_(options), cover_included_(cover_included) {
   SymbolicState initial = graph_.initial();
   bool created = false;
   intern(initial.discrete, std::move(initial.zone), created);
@@ -32,6 +32,21 @@ std::uint32_t Arena::intern(DiscreteId discrete, DBM zone, bool& created) {
                                 " symbolic states (--max-states); the game is not decided");
   const auto id = static_cast<std::uint32_t>(nodes_.size());
   nodes_.emplace_back(discrete, std::move(zone));
+  if (cover_included_) {
+    // Forward zones of a state tend to grow as the exploration goes on: the
+    // nodes the new one includes take their sets from it from now on (they
+    // are its parents, so they follow its updates) and are no longer matched.
+    std::size_t keep = 0;
+    for (const std::uint32_t other : same_state) {
+      if (nodes_[other].zone.is_subset_of(nodes_[id].zone)) {
+        nodes_[other].covered_by = id;
+        nodes_[id].parents.push_back(other);
+        continue;
+      }
+      same_state[keep++] = other;
+    }
+    same_state.resize(keep);
+  }
   same_state.push_back(id);
   goal_.emplace_back(dimension());
   lost_.emplace_back(dimension());
@@ -42,7 +57,7 @@ std::uint32_t Arena::intern(DiscreteId discrete, DBM zone, bool& created) {
 
 std::vector<std::uint32_t> Arena::expand(std::uint32_t n) {
   std::vector<std::uint32_t> created_nodes;
-  if (nodes_[n].expanded) return created_nodes;
+  if (nodes_[n].expanded || nodes_[n].covered_by != GameNode::not_covered) return created_nodes;
   nodes_[n].expanded = true;
   std::vector<Successor> successors;
   graph_.successors(nodes_[n].discrete, nodes_[n].zone, successors);
@@ -156,6 +171,12 @@ const Federation& Arena::forced_region(DiscreteId discrete, std::uint32_t transi
 }
 
 Federation Arena::evaluate(std::uint32_t n) {
+  if (const std::uint32_t cover = nodes_[n].covered_by; cover != GameNode::not_covered) {
+    Federation value(attractor(nodes_[cover]));
+    value.intersect(nodes_[n].zone);
+    value.add(objective_.kind == ObjectiveKind::reachability ? goal(n) : lost(n));
+    return value;
+  }
   // Before its successors are known nothing beyond the decided points is safe
   // to claim: an unknown uncontrollable edge might leave at once.
   if (!nodes_[n].expanded) return objective_.kind == ObjectiveKind::reachability ? goal(n) : lost(n);

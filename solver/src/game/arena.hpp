@@ -14,7 +14,10 @@ namespace gotiga::solver::game {
 
 class Arena {
  public:
-  Arena(ZoneGraph& graph, const Objective& objective, const SolverOptions& options);
+  // cover_included: a new node whose zone includes existing nodes of its
+  // discrete state covers them (GameNode::covered_by); without it (the
+  // backward fixed point, kept naive as the on-the-fly's reference) they stay.
+  Arena(ZoneGraph& graph, const Objective& objective, const SolverOptions& options, bool cover_included);
 
   ZoneGraph& graph() { return graph_; }
   const Objective& objective() const { return objective_; }
@@ -24,7 +27,8 @@ class Arena {
 
   // A node of `discrete` whose zone includes `zone`, created if there is none;
   // `created` tells which. Reusing a larger zone is sound: every node's set is
-  // exact on its whole zone, and its zone is closed under the successors.
+  // exact on its whole zone, and its zone is closed under the successors. A
+  // created node covers the nodes it includes, if the arena covers.
   std::uint32_t intern(DiscreteId discrete, zones::DBM zone, bool& created);
   // Computes the successors of n (once), creating nodes; returns the created ones.
   std::vector<std::uint32_t> expand(std::uint32_t n);
@@ -69,6 +73,7 @@ class Arena {
   ZoneGraph& graph_;
   Objective objective_;
   SolverOptions options_;
+  bool cover_included_;
   std::vector<GameNode> nodes_;
   std::unordered_map<DiscreteId, std::vector<std::uint32_t>> by_discrete_;
   std::vector<zones::Federation> goal_, lost_;

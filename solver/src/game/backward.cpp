@@ -58,7 +58,7 @@ Federation uncontrollable_predecessor(Arena& arena, std::uint32_t n, const std::
 }  // namespace
 
 GameResult solve_backward(ZoneGraph& graph, const Objective& objective, const SolverOptions& options) {
-  Arena arena(graph, objective, options);
+  Arena arena(graph, objective, options, false);
   // 1. The whole forward zone graph.
   for (std::uint32_t n = 0; n < arena.nodes().size(); ++n) {
     arena.expand(n);

@@ -42,7 +42,7 @@ class WorkQueue {
 }  // namespace
 
 GameResult solve_on_the_fly(ZoneGraph& graph, const Objective& objective, const SolverOptions& options) {
-  Arena arena(graph, objective, options);
+  Arena arena(graph, objective, options, true);
   WorkQueue forward, backward;
   forward.push(0);
   bool decided = false;

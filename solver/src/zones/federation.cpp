@@ -264,6 +264,22 @@ void Federation::remove_included() {
   zones_.erase(zones_.begin() + static_cast<std::ptrdiff_t>(kept), zones_.end());
 }
 
+namespace {
+// The closures of a and b are disjoint (a weak negative 2-cycle): a ∪ b is then not even
+// connected, let alone convex. A cheap test before the exact one.
+bool closures_disjoint(const DBM& a, const DBM& b) {
+  const std::uint32_t n = a.dimension();
+  const auto ra = a.raw_matrix();
+  const auto rb = b.raw_matrix();
+  for (std::uint32_t i = 0; i < n; ++i)
+    for (std::uint32_t j = 0; j < n; ++j) {
+      const Bound x = Bound::from_raw(ra[i * n + j]), y = Bound::from_raw(rb[j * n + i]);
+      if (!x.is_infinite() && !y.is_infinite() && x.constant() + y.constant() < 0) return true;
+    }
+  return false;
+}
+}  // namespace
+
 void Federation::reduce() {
   remove_included();
   bool merged = true;
@@ -271,6 +287,7 @@ void Federation::reduce() {
     merged = false;
     for (std::size_t a = 0; a < zones_.size() && !merged; ++a) {
       for (std::size_t b = a + 1; b < zones_.size() && !merged; ++b) {
+        if (closures_disjoint(zones_[a], zones_[b])) continue;
         DBM hull(zones_[a]);
         hull.convex_hull_with(zones_[b]);
         // The union is convex iff hull − a ⊆ b (b is convex, so member-wise inclusion is exact).
@@ -312,52 +329,54 @@ Federation subtract(const DBM& a, const DBM& b) {
 }
 
 namespace {
-// Pred_t(G, b) ∩ within for one convex bad zone, given G↓ ∩ within:
-// (G↓ − b↓) ∪ ((G ∩ b↓) − b)↓.
-Federation predecessor_one_bad(const Federation& good, const Federation& good_down, const DBM& bad,
+// Pred_t(g, b) ∩ within for one convex good and one convex bad zone, given g↓ ∩ within:
+// (g↓ − b↓) ∪ ((g ∩ b↓) − b)↓.
+Federation predecessor_one_bad(const DBM& good, const DBM& good_down, const DBM& bad, const DBM& bad_down,
                                const DBM* within) {
-  DBM bad_down(bad);
-  bad_down.down();
   Federation result(good_down);
   result.subtract(bad_down);
-  Federation reach_before_bad(good);
-  reach_before_bad.intersect(bad_down);
-  reach_before_bad.subtract(bad);
-  reach_before_bad.down();
-  if (within != nullptr) reach_before_bad.intersect(*within);
-  result.add(std::move(reach_before_bad));
+  DBM before(good);
+  if (before.intersect(bad_down)) {
+    Federation reach_before_bad(std::move(before));
+    reach_before_bad.subtract(bad);
+    reach_before_bad.down();
+    if (within != nullptr) reach_before_bad.intersect(*within);
+    result.add(std::move(reach_before_bad));
+  }
   return result;
 }
 
+// Pred_t distributes over the union of G (the delay that reaches G reaches one of its members),
+// so it is computed per member g: ⋃_g ⋂_j Pred_t(g, B_j). Per member only the bad zones that g's
+// past meets take part, which keeps the intersections small (intersecting the per-B_j
+// predecessors of the whole of G multiplied their sizes).
 Federation predecessor(const Federation& good, const Federation& bad, const DBM* within) {
   check_dimension(good.dimension(), bad.dimension());
-  Federation good_past(good);
-  good_past.down();
-  Federation restricted_past(good.dimension());
-  if (within != nullptr) {
-    check_dimension(good.dimension(), within->dimension());
-    restricted_past = good_past;
-    restricted_past.intersect(*within);
-  }
-  const Federation& good_down = within != nullptr ? restricted_past : good_past;
-  if (good_down.is_empty()) return good_down;
-  bool restricted = false;
-  Federation result(good.dimension());
+  if (within != nullptr) check_dimension(good.dimension(), within->dimension());
+  std::vector<DBM> bad_past;
+  bad_past.reserve(bad.size());
   for (const DBM& b : bad) {
-    // A bad zone no point of which can delay into G never lies on a path to G: it removes nothing.
-    // (Tested on the unrestricted past: the path may leave `within`.)
-    if (!good_past.intersects(b)) continue;
-    Federation p = predecessor_one_bad(good, good_down, b, within);
-    if (!restricted) {
-      result = std::move(p);
-      restricted = true;
-    } else {
-      result.intersect(p);
-      result.remove_included();
-    }
-    if (result.is_empty()) return result;
+    bad_past.push_back(b);
+    bad_past.back().down();
   }
-  if (!restricted) return good_down;
+  Federation result(good.dimension());
+  for (const DBM& g : good) {
+    DBM past(g);
+    past.down();
+    DBM restricted_past(past);
+    if (within != nullptr && !restricted_past.intersect(*within)) continue;
+    Federation piece(restricted_past);
+    for (std::size_t j = 0; j < bad.size(); ++j) {
+      const DBM& b = bad.zones()[j];
+      // A bad zone that no point of g's past can delay into removes nothing. (Tested on the
+      // unrestricted past: the path may leave `within`.)
+      if (!past.intersects(b)) continue;
+      piece.intersect(predecessor_one_bad(g, restricted_past, b, bad_past[j], within));
+      if (piece.is_empty()) break;
+      piece.remove_included();
+    }
+    result.add(std::move(piece));
+  }
   return result;
 }
 }  // namespace

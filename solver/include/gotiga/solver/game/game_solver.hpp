@@ -67,6 +67,12 @@ struct GameNode {
   zones::Federation terminal;
   zones::Federation violating;  // neither p nor q: the run has lost here
   bool expanded = false;
+  // On the fly only: a later node of the same discrete state whose zone
+  // includes this one's. This node's sets are then that node's restricted to
+  // its zone (exact: each node's sets are exact on its whole zone), and it is
+  // not expanded further.
+  static constexpr std::uint32_t not_covered = UINT32_MAX;
+  std::uint32_t covered_by = not_covered;
 
   GameNode(DiscreteId d, zones::DBM z)
       : discrete(d),

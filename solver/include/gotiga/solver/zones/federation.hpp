@@ -135,8 +135,9 @@ Federation subtract(const DBM& a, const DBM& b);
 // The delay path is closed at both ends: a point of G ∩ B is not a predecessor, and a point whose
 // path touches B at the very instant it reaches G is not either — the environment (whose moves B
 // stands for) wins ties, as in UPPAAL-TIGA.
-// Computed exactly as ⋂_j [ (G↓ − B_j↓) ∪ ((G ∩ B_j↓) − B_j)↓ ] over the members B_j of B, and
-// G↓ when B is empty. Why this is exact: for one convex B_j the delays at which a path meets B_j
+// Computed exactly as ⋃_i ⋂_j [ (G_i↓ − B_j↓) ∪ ((G_i ∩ B_j↓) − B_j)↓ ] over the members G_i of G
+// and B_j of B (G_i↓ when B is empty). Pred_t distributes over the union of G: a delay reaching G
+// reaches one of its members. Why this is exact: for one convex B_j the delays at which a path meets B_j
 // form an interval, so a path reaching G at d avoids B_j on [0, d] iff B_j is not ahead of it at
 // all or still ahead at d; for the union, the sets {d | [0, d] avoids B_j} are all prefixes of
 // [0, ∞) for a given point, hence totally ordered, and the smallest is one of them — the
