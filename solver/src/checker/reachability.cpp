@@ -26,19 +26,6 @@ struct Node {
 
 constexpr std::uint32_t no_parent = no_node;
 
-// One pass over both (non-empty, canonical) matrices: -1 new ⊆ old, 1 old ⊂ new, 0 neither.
-int compare(const DBM& fresh, const DBM& old) {
-  const auto a = fresh.raw_matrix();
-  const auto b = old.raw_matrix();
-  bool le = true, ge = true;
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    le = le && a[k] <= b[k];
-    ge = ge && a[k] >= b[k];
-    if (!le && !ge) return 0;
-  }
-  return le ? -1 : 1;
-}
-
 }  // namespace
 
 GoalFunction predicate_goal(ZoneGraph& graph, const models::language::Constraint& predicate, bool negate) {
@@ -61,7 +48,7 @@ GoalFunction predicate_goal(ZoneGraph& graph, const models::language::Constraint
 ReachabilityResult find_reachable(ZoneGraph& graph, const GoalFunction& goal_in, const CheckOptions& options,
                                   SearchMonitor& monitor) {
   ReachabilityResult result;
-  std::deque<Node> nodes;  // grows without copying (a vector would briefly hold twice the nodes)
+  std::deque<Node> nodes;             // grows without copying (a vector would briefly hold twice the nodes)
   std::vector<std::uint32_t> passed;  // per discrete id: first live node (a list through next_passed)
   std::deque<std::uint32_t> waiting;
   const std::size_t zone_bytes = sizeof(Node) + 4u * graph.dimension() * graph.dimension();
@@ -81,9 +68,9 @@ ReachabilityResult find_reachable(ZoneGraph& graph, const GoalFunction& goal_in,
     // The live zones of a state are an antichain: a covered zone removes nothing.
     for (std::uint32_t* link = &passed[d]; *link != no_node;) {
       Node& old = nodes[*link];
-      const int c = compare(zone, old.zone);
-      if (c < 0) return no_parent;
-      if (c > 0) {
+      const zones::ZoneRelation r = zone.relation(old.zone);
+      if (r == zones::ZoneRelation::subset || r == zones::ZoneRelation::equal) return no_parent;
+      if (r == zones::ZoneRelation::superset) {
         old.covered = true;
         // Only a trace reads a parent's zone again; a node never expanded is no parent.
         if (!old.expanded || !options.want_trace) {

@@ -21,11 +21,14 @@ Arena::Arena(ZoneGraph& graph, const Objective& objective, const SolverOptions& 
 
 std::uint32_t Arena::intern(DiscreteId discrete, DBM zone, bool& created) {
   auto& same_state = by_discrete_[discrete];
+  std::vector<std::uint32_t> included;  // nodes the new zone would cover
   for (std::uint32_t id : same_state) {
-    if (zone.is_subset_of(nodes_[id].zone)) {
+    const zones::ZoneRelation r = zone.relation(nodes_[id].zone);
+    if (r == zones::ZoneRelation::subset || r == zones::ZoneRelation::equal) {
       created = false;
       return id;
     }
+    if (r == zones::ZoneRelation::superset) included.push_back(id);
   }
   if (options_.max_states != 0 && nodes_.size() >= options_.max_states)
     throw models::ResourceLimit("more than " + std::to_string(options_.max_states) +
@@ -36,16 +39,12 @@ std::uint32_t Arena::intern(DiscreteId discrete, DBM zone, bool& created) {
     // Forward zones of a state tend to grow as the exploration goes on: the
     // nodes the new one includes take their sets from it from now on (they
     // are its parents, so they follow its updates) and are no longer matched.
-    std::size_t keep = 0;
-    for (const std::uint32_t other : same_state) {
-      if (nodes_[other].zone.is_subset_of(nodes_[id].zone)) {
-        nodes_[other].covered_by = id;
-        nodes_[id].parents.push_back(other);
-        continue;
-      }
-      same_state[keep++] = other;
+    for (const std::uint32_t other : included) {
+      nodes_[other].covered_by = id;
+      nodes_[id].parents.push_back(other);
     }
-    same_state.resize(keep);
+    if (!included.empty())
+      std::erase_if(same_state, [&](std::uint32_t other) { return nodes_[other].covered_by == id; });
   }
   same_state.push_back(id);
   goal_.emplace_back(dimension());

@@ -304,9 +304,14 @@ ZoneRelation DBM::relation(const DBM& other) const {
     if (a_empty && b_empty) return ZoneRelation::equal;
     return a_empty ? ZoneRelation::subset : ZoneRelation::superset;
   }
+  // One pass over both matrices, stopping as soon as neither inclusion can hold.
   const std::size_t size = std::size_t{dimension_} * dimension_;
-  const bool sub = entrywise_le(raw_, other.raw_, size);
-  const bool sup = entrywise_le(other.raw_, raw_, size);
+  bool sub = true, sup = true;
+  for (std::size_t k = 0; k < size; ++k) {
+    sub = sub && raw_[k] <= other.raw_[k];
+    sup = sup && raw_[k] >= other.raw_[k];
+    if (!sub && !sup) return ZoneRelation::different;
+  }
   if (sub && sup) return ZoneRelation::equal;
   if (sub) return ZoneRelation::subset;
   if (sup) return ZoneRelation::superset;
