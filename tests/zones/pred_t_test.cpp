@@ -108,3 +108,65 @@ TEST(PredTProperty, LargerDimensions) {
 
 }  // namespace
 }  // namespace gotiga::zones
+
+namespace gotiga::zones {
+namespace {
+
+// The environment's predecessor against its definition (testing::in_pred_environment).
+void check_random_pred_environment(std::uint64_t seed, int cases, std::uint32_t min_dim,
+                                   std::uint32_t max_dim, int max_good, int max_escape) {
+  ZoneRandom random(seed);
+  constexpr int K = 4;
+  int nonempty = 0;
+  int blocked_somewhere = 0;
+  for (int c = 0; c < cases; ++c) {
+    const std::uint32_t n = min_dim + static_cast<std::uint32_t>(c) % (max_dim - min_dim + 1);
+    const Federation good = random.federation(n, K, max_good);
+    const Federation escape = random.federation(n, K, max_escape);
+    const Federation p = predecessor_delay_environment(good, escape);
+    nonempty += !p.is_empty();
+    Federation good_down(good);
+    good_down.down();
+    ASSERT_TRUE(p.is_subset_of(good_down));
+    blocked_somewhere += !good_down.is_subset_of(p);
+    // Less is blocked than for the controller (ties go to the environment both ways).
+    ASSERT_TRUE(predecessor_safe_delay(good, escape).is_subset_of(p)) << "case " << c;
+    std::vector<const DBM*> around;
+    for (const DBM& z : good) around.push_back(&z);
+    for (const DBM& z : escape) around.push_back(&z);
+    for (const DBM& z : p) around.push_back(&z);
+    for (const Point& x : random.points_around(around, n, K + 2, 16)) {
+      ASSERT_EQ(contains(p, x), testing::in_pred_environment(good, escape, x)) << "case " << c;
+    }
+  }
+  EXPECT_GT(nonempty, cases / 3);
+  EXPECT_GT(blocked_somewhere, cases / 40);  // convex escapes block less often than in Pred_t
+}
+
+}  // namespace
+
+TEST(PredEnvironment, EscapeAtTheArrivalInstantDoesNotBlock) {
+  // good: x = 2; escape: x >= 2 (the controller could escape exactly when the environment arrives).
+  const Federation good(interval(Bound::weak(-2), Bound::weak(2)));
+  const Federation escape(interval(Bound::weak(-2), Bound::infinity()));
+  const Federation p = predecessor_delay_environment(good, escape);
+  EXPECT_TRUE(contains(p, at(Q(1))));
+  EXPECT_TRUE(contains(p, at(Q(2))));
+  // An escape strictly before the arrival blocks: escape at x = 1.
+  const Federation early(interval(Bound::weak(-1), Bound::weak(1)));
+  const Federation q = predecessor_delay_environment(good, early);
+  EXPECT_FALSE(contains(q, at(Q(0))));
+  EXPECT_TRUE(contains(q, at(Q(3, 2))));
+}
+
+TEST(PredEnvironmentProperty, ConvexGoodConvexEscape) {
+  check_random_pred_environment(311, 3000, 1, 4, 1, 1);
+}
+TEST(PredEnvironmentProperty, UnionsOfGoodAndEscape) {
+  check_random_pred_environment(312, 3000, 2, 4, 3, 3);
+}
+TEST(PredEnvironmentProperty, ManyEscapeZones) {
+  check_random_pred_environment(313, 1500, 2, 3, 2, 5);
+}
+
+}  // namespace gotiga::zones

@@ -173,6 +173,23 @@ inline bool in_pred_t(const Federation& good, const Federation& bad, const Point
   return false;
 }
 
+// The environment's predecessor: good reached at some delay with escape avoided strictly before it.
+// In time order, a boundary instant is reached before anything at it can block (good first); inside
+// an open interval an escape there lies before every arrival in it (escape first).
+inline bool in_pred_environment(const Federation& good, const Federation& escape, const Point& p) {
+  std::vector<Q> b;
+  for (const DBM& z : good) delay_boundaries(z, p, 1, b);
+  for (const DBM& z : escape) delay_boundaries(z, p, 1, b);
+  const std::vector<Q> reps = representatives(b);  // boundary, interior, boundary, interior, ...
+  for (std::size_t k = 0; k < reps.size(); ++k) {
+    const Point q = delayed(p, reps[k]);
+    const bool is_good = contains(good, q), is_escape = contains(escape, q);
+    if (k % 2 == 0 ? is_good : (is_good && !is_escape)) return true;
+    if (is_escape) return false;
+  }
+  return false;
+}
+
 class ZoneRandom {
  public:
   explicit ZoneRandom(std::uint64_t seed) : rng_(seed) {}

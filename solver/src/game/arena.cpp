@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "game/timed_predecessors.hpp"
 #include "gotiga/models/diagnostics.hpp"
 
 namespace gotiga::solver::game {
@@ -247,7 +246,7 @@ Federation Arena::evaluate_safety(std::uint32_t n) {
   attract.intersect(graph_.invariant(node.discrete));
   Federation result(dimension());
   if (graph_.delay_allowed(node.discrete))
-    result = predecessor_delay_environment(attract, escape);
+    result = zones::predecessor_delay_environment(attract, escape);
   else
     result = std::move(attract);
   result.add(violating);

@@ -4,7 +4,6 @@
 // from the on-the-fly update so that the two can check each other.
 
 #include "game/arena.hpp"
-#include "game/timed_predecessors.hpp"
 
 namespace gotiga::solver::game {
 
@@ -51,7 +50,7 @@ Federation uncontrollable_predecessor(Arena& arena, std::uint32_t n, const std::
   attract -= arena.goal(n);
   attract &= Federation(graph.invariant(node.discrete));
   Federation l =
-      graph.delay_allowed(node.discrete) ? predecessor_delay_environment(attract, escape) : attract;
+      graph.delay_allowed(node.discrete) ? zones::predecessor_delay_environment(attract, escape) : attract;
   return (l | arena.lost(n)) & Federation(node.zone) & Federation(graph.invariant(node.discrete));
 }
 

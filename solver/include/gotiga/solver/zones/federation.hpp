@@ -149,4 +149,14 @@ Federation predecessor_safe_delay(const Federation& good, const DBM& bad);
 // `within` is only applied after each ↓, never to G or B themselves).
 Federation predecessor_safe_delay(const Federation& good, const Federation& bad, const DBM& within);
 
+// The environment's timed predecessor in a safety game, where the environment
+// attracts to the bad states and `escape` holds the controller's escapes. The
+// environment may act at the very instant the controller could escape, so the
+// escapes must be avoided only strictly before the arrival (half-open):
+//   { v | ∃ d >= 0 : v + d ∈ good  and  ∀ d' ∈ [0, d) : v + d' ∉ escape }.
+Federation predecessor_delay_environment(const Federation& good, const Federation& escape);
+
+// { w + e | w ∈ zone, e > 0 }: the points strictly after the zone in time.
+DBM strict_up(const DBM& zone);
+
 }  // namespace gotiga::zones

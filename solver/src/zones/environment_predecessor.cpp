@@ -1,10 +1,8 @@
-#include "game/timed_predecessors.hpp"
+// The environment's timed predecessor (see federation.hpp).
 
-namespace gotiga::solver::game {
+#include "gotiga/solver/zones/federation.hpp"
 
-using zones::Bound;
-using zones::DBM;
-using zones::Federation;
+namespace gotiga::zones {
 
 DBM strict_up(const DBM& zone) {
   DBM result(zone);
@@ -27,19 +25,20 @@ namespace {
 //   arrives at or before a > 0:  ((G ∩ b↓) − strict_up(b))↓
 //   a = 0 and v ∈ G:             (G ∩ b)      (the last case misses v ∈ G ∩ b
 //                                              when b also lies before v)
-Federation predecessor_one_escape(const Federation& good, const Federation& good_down, const DBM& escape) {
+Federation predecessor_one_escape(const DBM& good, const DBM& good_down, const DBM& escape) {
   DBM escape_down(escape);
   escape_down.down();
   Federation result(good_down);
   result.subtract(escape_down);
-  Federation arrive_first(good);
-  arrive_first.intersect(escape_down);
-  arrive_first.subtract(strict_up(escape));
-  arrive_first.down();
-  result.add(std::move(arrive_first));
-  Federation now(good);
-  now.intersect(escape);
-  result.add(std::move(now));
+  DBM before(good);
+  if (before.intersect(escape_down)) {
+    Federation arrive_first(std::move(before));
+    arrive_first.subtract(strict_up(escape));
+    arrive_first.down();
+    result.add(std::move(arrive_first));
+  }
+  DBM now(good);
+  if (now.intersect(escape)) result.add(std::move(now));
   return result;
 }
 
@@ -47,27 +46,26 @@ Federation predecessor_one_escape(const Federation& good, const Federation& good
 
 // For several escape zones the admissible arrival instants of each form a
 // prefix [0, a_j] of the time line; their intersection is the smallest of
-// them, so the intersection of the per-zone predecessors is exact.
+// them, so the intersection of the per-zone predecessors is exact. Computed per
+// member of `good`, as zones::predecessor_safe_delay: the predecessor
+// distributes over the union of the target set (a delay reaching it reaches a
+// member), and each member's past meets only some of the escape zones.
 Federation predecessor_delay_environment(const Federation& good, const Federation& escape) {
-  Federation good_down(good);
-  good_down.down();
-  if (good.is_empty()) return good_down;
-  bool restricted = false;
   Federation result(good.dimension());
-  for (const DBM& b : escape) {
-    // An escape zone no point of which can delay into `good` is never on a path to it.
-    if (!good_down.intersects(b)) continue;
-    Federation p = predecessor_one_escape(good, good_down, b);
-    if (!restricted) {
-      result = std::move(p);
-      restricted = true;
-    } else {
-      result.intersect(p);
-      result.remove_included();
+  for (const DBM& g : good) {
+    DBM past(g);
+    past.down();
+    Federation piece(past);
+    for (const DBM& b : escape) {
+      // An escape zone no point of which can delay into g is never on a path to it.
+      if (!past.intersects(b)) continue;
+      piece.intersect(predecessor_one_escape(g, past, b));
+      if (piece.is_empty()) break;
+      piece.remove_included();
     }
-    if (result.is_empty()) return result;
+    result.add(std::move(piece));
   }
-  return restricted ? result : good_down;
+  return result;
 }
 
-}  // namespace gotiga::solver::game
+}  // namespace gotiga::zones
