@@ -59,10 +59,13 @@ TEST(PredT, SeveralBadZonesMustAllBeAvoided) {
   EXPECT_TRUE(p.set_equals(Federation(interval(Bound::strict(-3), Bound::infinity()))));
 }
 
-// Random G and B federations; membership of random rational points is compared with the exact
-// oracle (testing::in_pred_t).
-void check_random_pred_t(std::uint64_t seed, int cases, std::uint32_t min_dim, std::uint32_t max_dim,
-                         int max_good, int max_bad) {
+// Random G and B federations; membership of random rational points in `predecessor(G, B)` is
+// compared with the exact `oracle`; `also(G, B, P)` adds checks of its own. At least
+// `min_blocked_share` of the cases must have B remove something from G's past.
+template <typename Predecessor, typename Oracle, typename Also>
+void check_random_predecessor(std::uint64_t seed, int cases, std::uint32_t min_dim, std::uint32_t max_dim,
+                              int max_good, int max_bad, Predecessor predecessor, Oracle oracle, Also also,
+                              int min_blocked_share) {
   ZoneRandom random(seed);
   constexpr int K = 4;
   int nonempty = 0;
@@ -71,11 +74,9 @@ void check_random_pred_t(std::uint64_t seed, int cases, std::uint32_t min_dim, s
     const std::uint32_t n = min_dim + static_cast<std::uint32_t>(c) % (max_dim - min_dim + 1);
     const Federation good = random.federation(n, K, max_good);
     const Federation bad = random.federation(n, K, max_bad);
-    const Federation p = predecessor_safe_delay(good, bad);
+    const Federation p = predecessor(good, bad);
     nonempty += !p.is_empty();
-    const DBM within = random.zone(n, K);
-    const Federation restricted = predecessor_safe_delay(good, bad, within);
-    ASSERT_TRUE(restricted.set_equals(p & Federation(within))) << "case " << c;
+    also(random, good, bad, p, c);
     Federation good_down(good);
     good_down.down();
     ASSERT_TRUE(p.is_subset_of(good_down));
@@ -86,11 +87,40 @@ void check_random_pred_t(std::uint64_t seed, int cases, std::uint32_t min_dim, s
     for (const DBM& z : good_down) around.push_back(&z);
     for (const DBM& z : p) around.push_back(&z);
     for (const Point& x : random.points_around(around, n, K + 2, 16)) {
-      ASSERT_EQ(contains(p, x), testing::in_pred_t(good, bad, x)) << "case " << c;
+      ASSERT_EQ(contains(p, x), oracle(good, bad, x)) << "case " << c;
     }
   }
   EXPECT_GT(nonempty, cases / 3);
-  EXPECT_GT(blocked_somewhere, cases / 10);
+  EXPECT_GT(blocked_somewhere, cases / min_blocked_share);
+}
+
+// Pred_t against testing::in_pred_t; the `within` variant equals cutting afterwards.
+void check_random_pred_t(std::uint64_t seed, int cases, std::uint32_t min_dim, std::uint32_t max_dim,
+                         int max_good, int max_bad) {
+  auto within_variant = [](ZoneRandom& random, const Federation& good, const Federation& bad,
+                           const Federation& p, int c) {
+    const DBM within = random.zone(good.dimension(), 4);
+    const Federation restricted = predecessor_safe_delay(good, bad, within);
+    ASSERT_TRUE(restricted.set_equals(p & Federation(within))) << "case " << c;
+  };
+  check_random_predecessor(
+      seed, cases, min_dim, max_dim, max_good, max_bad,
+      [](const Federation& g, const Federation& b) { return predecessor_safe_delay(g, b); },
+      testing::in_pred_t, within_variant, 10);
+}
+
+// The environment's predecessor against testing::in_pred_environment; it blocks less than Pred_t
+// (ties go to the environment both ways), so convex escapes block less often.
+void check_random_pred_environment(std::uint64_t seed, int cases, std::uint32_t min_dim,
+                                   std::uint32_t max_dim, int max_good, int max_escape) {
+  auto contains_pred_t = [](ZoneRandom&, const Federation& good, const Federation& escape,
+                            const Federation& p, int c) {
+    ASSERT_TRUE(predecessor_safe_delay(good, escape).is_subset_of(p)) << "case " << c;
+  };
+  check_random_predecessor(
+      seed, cases, min_dim, max_dim, max_good, max_escape,
+      [](const Federation& g, const Federation& e) { return predecessor_delay_environment(g, e); },
+      testing::in_pred_environment, contains_pred_t, 40);
 }
 
 TEST(PredTProperty, ConvexGoodConvexBad) {
@@ -105,45 +135,6 @@ TEST(PredTProperty, ManyBadZones) {
 TEST(PredTProperty, LargerDimensions) {
   check_random_pred_t(304, 500, 5, 6, 2, 2);
 }
-
-}  // namespace
-}  // namespace gotiga::zones
-
-namespace gotiga::zones {
-namespace {
-
-// The environment's predecessor against its definition (testing::in_pred_environment).
-void check_random_pred_environment(std::uint64_t seed, int cases, std::uint32_t min_dim,
-                                   std::uint32_t max_dim, int max_good, int max_escape) {
-  ZoneRandom random(seed);
-  constexpr int K = 4;
-  int nonempty = 0;
-  int blocked_somewhere = 0;
-  for (int c = 0; c < cases; ++c) {
-    const std::uint32_t n = min_dim + static_cast<std::uint32_t>(c) % (max_dim - min_dim + 1);
-    const Federation good = random.federation(n, K, max_good);
-    const Federation escape = random.federation(n, K, max_escape);
-    const Federation p = predecessor_delay_environment(good, escape);
-    nonempty += !p.is_empty();
-    Federation good_down(good);
-    good_down.down();
-    ASSERT_TRUE(p.is_subset_of(good_down));
-    blocked_somewhere += !good_down.is_subset_of(p);
-    // Less is blocked than for the controller (ties go to the environment both ways).
-    ASSERT_TRUE(predecessor_safe_delay(good, escape).is_subset_of(p)) << "case " << c;
-    std::vector<const DBM*> around;
-    for (const DBM& z : good) around.push_back(&z);
-    for (const DBM& z : escape) around.push_back(&z);
-    for (const DBM& z : p) around.push_back(&z);
-    for (const Point& x : random.points_around(around, n, K + 2, 16)) {
-      ASSERT_EQ(contains(p, x), testing::in_pred_environment(good, escape, x)) << "case " << c;
-    }
-  }
-  EXPECT_GT(nonempty, cases / 3);
-  EXPECT_GT(blocked_somewhere, cases / 40);  // convex escapes block less often than in Pred_t
-}
-
-}  // namespace
 
 TEST(PredEnvironment, EscapeAtTheArrivalInstantDoesNotBlock) {
   // good: x = 2; escape: x >= 2 (the controller could escape exactly when the environment arrives).
@@ -169,4 +160,5 @@ TEST(PredEnvironmentProperty, ManyEscapeZones) {
   check_random_pred_environment(313, 1500, 2, 3, 2, 5);
 }
 
+}  // namespace
 }  // namespace gotiga::zones
