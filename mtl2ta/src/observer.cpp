@@ -535,7 +535,25 @@ bool valid_identifier(const std::string& s) {
   return true;
 }
 
-Observer build(const Constraint& c, int turn, int turn_count) {
+// e with the variables of `env` replaced by their expressions (constants folded).
+BE substitute(const BE& e, const std::map<std::string, BE>& env) {
+  switch (e->kind) {
+    case BoolExpr::variable: {
+      auto it = env.find(e->text);
+      return it == env.end() ? e : it->second;
+    }
+    case BoolExpr::negation:
+      return b_not(substitute(e->args[0], env));
+    case BoolExpr::conjunction:
+      return b_and(substitute(e->args[0], env), substitute(e->args[1], env));
+    case BoolExpr::disjunction:
+      return b_or(substitute(e->args[0], env), substitute(e->args[1], env));
+    default:
+      return e;
+  }
+}
+
+Observer build(const Constraint& c, int turn, int turn_count, ObserverShape shape) {
   if (!valid_identifier(c.name))
     throw Rejected{c.where, "constraint name '" + c.name + "' is not an identifier"};
   Obligations ob;
@@ -610,6 +628,80 @@ Observer build(const Constraint& c, int turn, int turn_count) {
   tb.edge(bad, bad_wait, "", recv, "");
   tb.edge(bad_wait, bad, my_turn, "", pass);
 
+  // values and state updates (executed on the edge that evaluates the position)
+  std::vector<std::string> assigns;
+  for (const auto& [t, e] : p.values) assigns.push_back(t + " = " + render(e));
+  for (const auto& [s, e] : p.updates) assigns.push_back(s + " = " + render(e));
+  if (!o.pending_variable.empty()) {
+    BE any = b_const(false);
+    for (const auto& s : pendings) any = b_or(any, b_var(s));
+    assigns.push_back(o.pending_variable + " = " + render(any));
+  }
+  std::vector<std::string> tidy;  // temporaries back to false: one state per configuration between steps
+  for (const auto& t : p.temps) tidy.push_back(t + " = false");
+  std::vector<std::string> to_bad = {o.violated_variable + " = true"};
+  to_bad.insert(to_bad.end(), tidy.begin(), tidy.end());
+  to_bad.push_back(pass);
+  std::vector<std::string> last;
+  for (const auto& clk : p.step_resets) last.push_back(clk + " = 0");
+  if (p.uses_first) last.push_back("obs_first = false");
+  last.insert(last.end(), tidy.begin(), tidy.end());
+  last.push_back(pass);
+  auto concat = [](std::vector<std::string> a, const std::vector<std::string>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+  };
+
+  const std::size_t branches = p.comparisons.size() + p.conditional_resets.size();
+  if (shape == ObserverShape::collapsed && branches <= 6) {
+    // One edge per outcome: the comparisons' guards, then the verdict and the
+    // conditional resets as discrete conditions on the state before the
+    // update (the temporaries they read are substituted by their definitions).
+    for (std::size_t outcome = 0; outcome < (std::size_t{1} << p.comparisons.size()); ++outcome) {
+      std::map<std::string, BE> env;
+      std::vector<std::string> guards = {my_turn};
+      std::vector<std::string> update;
+      for (std::size_t i = 0; i < p.comparisons.size(); ++i) {
+        const Comparison& cmp = p.comparisons[i];
+        const bool holds = (outcome >> i) & 1u;
+        env[cmp.variable] = b_const(holds);
+        guards.push_back(cmp.clock + " " + (holds ? cmp.op : complement(cmp.op)) + " " +
+                         std::to_string(cmp.constant));
+        update.push_back(cmp.variable + (holds ? " = true" : " = false"));
+      }
+      for (const auto& [t, e] : p.values) env[t] = substitute(e, env);
+      update = concat(update, assigns);
+      auto with = [&](const BE& condition) {
+        std::vector<std::string> g = guards;
+        if (condition->kind != BoolExpr::constant) g.push_back("(" + render(condition) + ")");
+        return join(g, " && ");
+      };
+      const BE violation_here = substitute(viol, env);
+      if (!(violation_here->kind == BoolExpr::constant && !violation_here->value))
+        tb.edge(wait, bad, with(violation_here), "", join(concat(update, to_bad), ",\n"));
+      const BE fine = b_not(violation_here);
+      if (fine->kind == BoolExpr::constant && !fine->value) continue;
+      for (std::size_t r = 0; r < (std::size_t{1} << p.conditional_resets.size()); ++r) {
+        BE condition = fine;
+        std::vector<std::string> resets;
+        for (std::size_t j = 0; j < p.conditional_resets.size(); ++j) {
+          const auto& [clk, cond] = p.conditional_resets[j];
+          const BE reset_here = substitute(b_var(cond), env);
+          const bool reset = (r >> j) & 1u;
+          condition = b_and(condition, reset ? reset_here : b_not(reset_here));
+          if (reset) resets.push_back(clk + " = 0");
+        }
+        if (condition->kind == BoolExpr::constant && !condition->value) continue;
+        tb.edge(wait, idle, with(condition), "", join(concat(concat(update, resets), last), ",\n"));
+      }
+    }
+    o.automaton = std::move(tb.t);
+    o.clocks = static_cast<int>(p.clocks.size());
+    o.max_constant = p.max_constant;
+    o.atoms = atoms_of(*c.formula);
+    return o;
+  }
+
   // comparisons
   std::string cur = wait;
   std::string guard = my_turn;
@@ -624,23 +716,9 @@ Observer build(const Constraint& c, int turn, int turn_count) {
     guard.clear();
     cur = next;
   }
-  // values and state updates
-  std::vector<std::string> assigns;
-  for (const auto& [t, e] : p.values) assigns.push_back(t + " = " + render(e));
-  for (const auto& [s, e] : p.updates) assigns.push_back(s + " = " + render(e));
-  if (!o.pending_variable.empty()) {
-    BE any = b_const(false);
-    for (const auto& s : pendings) any = b_or(any, b_var(s));
-    assigns.push_back(o.pending_variable + " = " + render(any));
-  }
   std::string check = tb.location("check", true);
   tb.edge(cur, check, guard.empty() ? "" : guard, "", join(assigns, ",\n"));
   // verdict
-  std::vector<std::string> tidy;  // temporaries back to false: one state per configuration between steps
-  for (const auto& t : p.temps) tidy.push_back(t + " = false");
-  std::vector<std::string> to_bad = {o.violated_variable + " = true"};
-  to_bad.insert(to_bad.end(), tidy.begin(), tidy.end());
-  to_bad.push_back(pass);
   std::string vname = viol->kind == BoolExpr::variable ? viol->text : render(viol);
   if (!(viol->kind == BoolExpr::constant && !viol->value)) tb.edge(check, bad, vname, "", join(to_bad, ", "));
   cur = check;
@@ -654,11 +732,6 @@ Observer build(const Constraint& c, int turn, int turn_count) {
     guard.clear();
     cur = next;
   }
-  std::vector<std::string> last;
-  for (const auto& clk : p.step_resets) last.push_back(clk + " = 0");
-  if (p.uses_first) last.push_back("obs_first = false");
-  last.insert(last.end(), tidy.begin(), tidy.end());
-  last.push_back(pass);
   tb.edge(cur, idle, guard, "", join(last, ", "));
 
   o.automaton = std::move(tb.t);
@@ -670,12 +743,13 @@ Observer build(const Constraint& c, int turn, int turn_count) {
 
 }  // namespace
 
-ObserverSet compile_observers(const std::vector<Constraint>& constraints, models::Diagnostics& diagnostics) {
+ObserverSet compile_observers(const std::vector<Constraint>& constraints, models::Diagnostics& diagnostics,
+                              ObserverShape shape) {
   // First pass finds the constraints inside the fragment, so that turns are consecutive.
   std::vector<const Constraint*> accepted;
   for (const Constraint& c : constraints) {
     try {
-      (void)build(c, 1, 1);
+      (void)build(c, 1, 1, shape);
       accepted.push_back(&c);
     } catch (const Rejected& r) {
       diagnostics.error(r.where.line ? r.where : c.where,
@@ -685,7 +759,7 @@ ObserverSet compile_observers(const std::vector<Constraint>& constraints, models
   ObserverSet set;
   int n = static_cast<int>(accepted.size());
   for (int k = 0; k < n; ++k)
-    set.observers.push_back(build(*accepted[static_cast<std::size_t>(k)], k + 1, n));
+    set.observers.push_back(build(*accepted[static_cast<std::size_t>(k)], k + 1, n, shape));
   return set;
 }
 

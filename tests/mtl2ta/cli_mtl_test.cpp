@@ -17,7 +17,7 @@ TEST(CliMtl, CarrierBotReportsEachObserver) {
                       out + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(
-      r.out.find("observer Obs_no_uncalibrated_pick: 7 locations, 10 edges, 1 clock(s), largest constant 10"),
+      r.out.find("observer Obs_no_uncalibrated_pick: 4 locations, 8 edges, 1 clock(s), largest constant 10"),
       std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("fragment: bounded future under G, pastified"), std::string::npos);

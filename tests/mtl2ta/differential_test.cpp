@@ -12,16 +12,18 @@
 namespace gotiga::mtl2ta::testing {
 namespace {
 
-TEST(Differential, ObserversAgreeWithTheEvaluatorOnRandomFormulasAndWords) {
-  Generator gen(20261213);
-  int formulas = 0, words = 0, prefixes = 0, violations = 0;
-  for (int k = 0; k < 3000; ++k) {
+// `shape`: the observers' evaluation of a position (both must mean the same).
+void run_differential(ObserverShape shape, std::uint64_t seed, int count) {
+  Generator gen(seed);
+  int formulas = 0, words = 0, prefixes = 0, violations = 0, one_step = 0;
+  for (int k = 0; k < count; ++k) {
     std::string text = gen.top(2);
     Constraint c = ground_constraint(text);
     std::string error;
-    Observer o = observer_of(c, &error);
+    Observer o = observer_of(c, &error, shape);
     ASSERT_TRUE(error.empty()) << text << "\n" << error;
     ++formulas;
+    one_step += o.location_count() == 4;  // idle, step, bad, bad_step: the position in one edge
     for (int w = 0; w < 12; ++w) {
       TimedWord word = gen.word();
       std::vector<bool> expected = reference_verdicts(*c.formula, word);
@@ -53,8 +55,21 @@ TEST(Differential, ObserversAgreeWithTheEvaluatorOnRandomFormulasAndWords) {
   // The sample must exercise both verdicts substantially.
   EXPECT_GT(violations, prefixes / 10);
   EXPECT_LT(violations, prefixes * 9 / 10);
-  std::cout << "[differential] " << formulas << " formulas, " << words << " words, " << prefixes
-            << " prefixes, " << violations << " violating\n";
+  if (shape == ObserverShape::collapsed) {
+    EXPECT_GT(one_step, formulas * 2 / 3);  // the rest needs more than 64 outcome combinations
+  } else {
+    EXPECT_LT(one_step, formulas / 2);
+  }
+  std::cout << "[differential] " << formulas << " formulas (" << one_step << " evaluated in one edge), "
+            << words << " words, " << prefixes << " prefixes, " << violations << " violating\n";
+}
+
+TEST(Differential, ObserversAgreeWithTheEvaluatorOnRandomFormulasAndWords) {
+  run_differential(ObserverShape::collapsed, 20261213, 3000);
+}
+
+TEST(Differential, ChainedObserversAgreeWithTheEvaluator) {
+  run_differential(ObserverShape::chain, 20261214, 1000);
 }
 
 }  // namespace

@@ -84,14 +84,14 @@ models::Network word_automaton(const TimedWord& w, const std::vector<StepKind>& 
   return n;
 }
 
-TEST(NetworkDifferential, ComposedObserversAgreeWithTheEvaluatorUnderTheModelChecker) {
-  Generator gen(424242);
+void run_network_differential(ObserverShape shape, std::uint64_t seed, int count) {
+  Generator gen(seed);
   int words = 0, queries = 0, violations = 0;
-  for (int k = 0; k < 500; ++k) {
+  for (int k = 0; k < count; ++k) {
     std::string text = gen.top(2);
     Constraint c = ground_constraint(text);
     models::Diagnostics d;
-    ObserverSet set = compile_observers({c}, d);
+    ObserverSet set = compile_observers({c}, d, shape);
     ASSERT_FALSE(d.has_errors()) << text;
     const Observer& o = set.observers[0];
     for (int wi = 0; wi < 3; ++wi) {
@@ -135,6 +135,14 @@ TEST(NetworkDifferential, ComposedObserversAgreeWithTheEvaluatorUnderTheModelChe
   EXPECT_GT(violations, queries / 20);
   std::cout << "[network differential] " << words << " words, " << queries << " model-checking queries, "
             << violations << " violating prefixes\n";
+}
+
+TEST(NetworkDifferential, ComposedObserversAgreeWithTheEvaluatorUnderTheModelChecker) {
+  run_network_differential(ObserverShape::collapsed, 424242, 500);
+}
+
+TEST(NetworkDifferential, ChainedObserversAgreeUnderTheModelChecker) {
+  run_network_differential(ObserverShape::chain, 424243, 150);
 }
 
 // Location atoms {W.wk} become tracker variables maintained by W's edges.

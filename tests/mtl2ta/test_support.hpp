@@ -22,9 +22,10 @@ inline Constraint ground_constraint(const std::string& text, const Vocabulary& v
 }
 
 // The observer of one formula; fails the test (with the diagnostics) if it is rejected.
-inline Observer observer_of(const Constraint& c, std::string* error = nullptr) {
+inline Observer observer_of(const Constraint& c, std::string* error = nullptr,
+                            ObserverShape shape = ObserverShape::collapsed) {
   models::Diagnostics d;
-  ObserverSet set = compile_observers({c}, d);
+  ObserverSet set = compile_observers({c}, d, shape);
   if (d.has_errors()) {
     if (error) *error = d.all().front().message;
     return {};

@@ -57,9 +57,20 @@ struct ObserverSet {
   [[nodiscard]] models::Network network() const;
 };
 
+// How an observer evaluates a position (docs/observers.md, "The observer automaton").
+enum class ObserverShape {
+  // One edge from `step` per outcome of the clock comparisons and branch:
+  // a single intermediate state per observer and position. Falls back to the
+  // chain when that would need more than 64 outcome combinations.
+  collapsed,
+  // A chain of committed locations: one comparison or conditional reset per edge.
+  chain,
+};
+
 // Compiles ground constraints (grounding.hpp). A constraint outside the
 // fragment is reported in `diagnostics` with the offending subformula and
 // the reason, and left out of the result.
-ObserverSet compile_observers(const std::vector<Constraint>& constraints, models::Diagnostics& diagnostics);
+ObserverSet compile_observers(const std::vector<Constraint>& constraints, models::Diagnostics& diagnostics,
+                              ObserverShape shape = ObserverShape::collapsed);
 
 }  // namespace gotiga::mtl2ta
