@@ -223,6 +223,21 @@ TEST(Evaluation, QueryPredicatesSplitClockConstraints) {
   ASSERT_EQ(dnf.size(), 1u);
 }
 
+TEST(Evaluation, PredicateTextKeepsItsParentheses) {
+  // The recorded text of a compiled predicate is its source, parentheses included (it lost the
+  // leading "(" of `(a || b) && c` when a parenthesised operand came first).
+  Diagnostics d;
+  Network n = make_network("int v;", {TemplateSpec{"Main", "", "clock x;", {{"L0", ""}, {"goal", ""}}, {}}},
+                           "system Main;");
+  CheckedSystem s = check_network(n, d);
+  for (const std::string source : {"(Main.L0 and Main.x == 0) or Main.x > 2", "(v > 1 || v < 0) && Main.goal",
+                                   "((v == 1)) && (v != 2)", "v == (1 + 2) * 3", "(v == 1)"}) {
+    Constraint p = compile_predicate(s, text(source), d);
+    ASSERT_FALSE(d.has_errors()) << errors_of(d);
+    EXPECT_EQ(p.text, source);
+  }
+}
+
 TEST(Evaluation, TrainGateQueueFunctions) {
   Diagnostics d;
   Network net = gotiga::importers::read_uppaal_xml_file(

@@ -856,9 +856,13 @@ class Parser {
       return e;
     }
     if (t.is("(")) {
+      const std::size_t open = t.offset;
       next();
       ExprPtr e = expression();
       expect(")", "')'");
+      // The span takes in the parentheses, so that an enclosing expression's text stays balanced.
+      e->begin = open;
+      close(*e);
       return e;
     }
     if (t.is("true") || t.is("false")) {

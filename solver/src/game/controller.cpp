@@ -36,24 +36,8 @@ std::string trimmed(const std::string& s) {
   return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
 }
 
-// The objective's predicates as text. Taken from the formula where it is
-// one predicate; otherwise from the compiled constraint, whose recorded text
-// may lose an outer parenthesis (it is rebalanced).
-std::string balanced(std::string text) {
-  int open = 0, missing_open = 0;
-  for (char c : text) {
-    if (c == '(') ++open;
-    if (c == ')') {
-      if (open > 0)
-        --open;
-      else
-        ++missing_open;
-    }
-  }
-  return std::string(static_cast<std::size_t>(missing_open), '(') + text +
-         std::string(static_cast<std::size_t>(open), ')');
-}
-
+// The objective's predicates as text: from the formula where it is one
+// predicate, otherwise from the compiled constraint's source text.
 std::string predicate_text(const Objective& objective, bool goal) {
   const std::string& f = objective.text;
   if (goal && !objective.stay) {
@@ -65,7 +49,7 @@ std::string predicate_text(const Objective& objective, bool goal) {
     if (at != std::string::npos) return trimmed(f.substr(at + 3));
   }
   const auto* c = goal ? objective.goal : objective.stay;
-  return c ? balanced(trimmed(c->text)) : std::string();
+  return c ? trimmed(c->text) : std::string();
 }
 
 // The DBM with every entry rewritten by f(i, j, bound), closed again.
