@@ -282,8 +282,13 @@ void Arena::finish(GameResult& result) {
   result.winning = objective_.kind == ObjectiveKind::reachability ? initial : !initial;
   for (std::uint32_t n = 0; n < nodes_.size(); ++n) {
     GameNode& node = nodes_[n];
-    node.terminal = objective_.kind == ObjectiveKind::reachability ? goal(n) : lost(n);
-    node.violating = lost(n);
+    goal(n);  // both sets, if not computed yet; moved, not copied: the arena is done with them
+    if (objective_.kind == ObjectiveKind::reachability) {
+      node.terminal = std::move(goal_[n]);
+    } else {
+      node.terminal = lost_[n];
+    }
+    node.violating = std::move(lost_[n]);
     if (objective_.kind == ObjectiveKind::safety) {
       node.winning = Federation(node.zone);
       node.winning.subtract(node.losing);
