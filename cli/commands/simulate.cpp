@@ -26,11 +26,6 @@ namespace {
 namespace lang = models::language;
 namespace game = solver::game;
 
-bool is_control(lang::QueryKind kind) {
-  return kind == lang::QueryKind::control_reach || kind == lang::QueryKind::control_safety ||
-         kind == lang::QueryKind::control_until || kind == lang::QueryKind::control_weak_until;
-}
-
 struct Summary {
   std::size_t runs = 0, steps = 0, positions = 0, failed_runs = 0;
   std::size_t goal = 0, safe = 0;
@@ -96,7 +91,7 @@ int simulate(const po::variables_map& vm) {
     std::optional<int> number;
     if (vm.count("query")) number = vm["query"].as<int>();
     for (const auto* q : select_queries(*model, number, path))
-      if (is_control(q->kind)) {
+      if (lang::is_control_query(q->kind)) {
         query = q;
         break;
       }

@@ -26,11 +26,6 @@ namespace {
 namespace lang = models::language;
 namespace game = solver::game;
 
-bool is_control(lang::QueryKind kind) {
-  return kind == lang::QueryKind::control_reach || kind == lang::QueryKind::control_safety ||
-         kind == lang::QueryKind::control_until || kind == lang::QueryKind::control_weak_until;
-}
-
 struct Answer {
   const lang::CheckedQuery* query = nullptr;
   std::string status;  // satisfied, not_satisfied, refused, limit
@@ -156,7 +151,7 @@ int run_solve(const po::variables_map& vm) {
   auto selected = select_queries(*model, number, model_path);
   if (!controller.file.empty()) {
     std::size_t control = 0;
-    for (const auto* q : selected) control += is_control(q->kind) ? 1 : 0;
+    for (const auto* q : selected) control += lang::is_control_query(q->kind) ? 1 : 0;
     if (control != 1)
       throw models::InputError(
           {}, "--controller writes one controller: select one control: query with --query N (" +
@@ -170,7 +165,7 @@ int run_solve(const po::variables_map& vm) {
     Answer answer;
     answer.query = q;
     try {
-      if (is_control(q->kind)) {
+      if (lang::is_control_query(q->kind)) {
         if (!restrictions_checked) {
           game::check_game_restrictions(model->system);
           restrictions_checked = true;

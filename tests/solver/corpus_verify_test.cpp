@@ -21,12 +21,6 @@ std::string read(const std::string& path) {
   return s.str();
 }
 
-bool is_control(const lang::CheckedQuery& q) {
-  using K = lang::QueryKind;
-  return q.kind == K::control_reach || q.kind == K::control_safety || q.kind == K::control_until ||
-         q.kind == K::control_weak_until;
-}
-
 // Every non-control query of a TIGA demo, against the "Property is (NOT)
 // satisfied." comment written above it in the .q file.
 void expect_documented_answers(const std::string& name, std::size_t expected_count) {
@@ -35,7 +29,7 @@ void expect_documented_answers(const std::string& name, std::size_t expected_cou
   std::size_t checked = 0;
   for (std::size_t k = 0; k < m->queries.size(); ++k) {
     const auto& q = m->queries[k];
-    if (is_control(q)) {
+    if (lang::is_control_query(q.kind)) {
       EXPECT_THROW(check(*m, k), solver::ModelError) << q.formula;
       continue;
     }
@@ -172,7 +166,7 @@ TEST(CorpusVerify, ExtrapolationVariantsAgree) {
   for (const auto* m : {tg.get(), toy.get(), bridge.get()}) {
     ASSERT_FALSE(m->diagnostics.has_errors()) << diagnostics_text(m->diagnostics);
     for (std::size_t k = 0; k < m->queries.size(); ++k) {
-      if (is_control(m->queries[k])) continue;
+      if (lang::is_control_query(m->queries[k].kind)) continue;
       const std::string reference = verdict_letter(check(*m, k));
       for (auto e : {solver::Extrapolation::max_bounds, solver::Extrapolation::lu_bounds}) {
         for (bool local : {true, false}) {

@@ -8,9 +8,7 @@
 namespace gotiga::testing {
 
 inline bool is_control_query(const lang::CheckedQuery& q) {
-  using K = lang::QueryKind;
-  return q.kind == K::control_reach || q.kind == K::control_safety || q.kind == K::control_until ||
-         q.kind == K::control_weak_until;
+  return lang::is_control_query(q.kind);
 }
 
 struct SolvedGame {

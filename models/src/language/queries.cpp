@@ -29,6 +29,11 @@ const char* query_kind_name(QueryKind kind) {
   return "unsupported";
 }
 
+bool is_control_query(QueryKind kind) {
+  return kind == QueryKind::control_reach || kind == QueryKind::control_safety ||
+         kind == QueryKind::control_until || kind == QueryKind::control_weak_until;
+}
+
 namespace {
 QueryKind map_kind(QuerySyntaxKind k) {
   switch (k) {

@@ -257,6 +257,8 @@ enum class QueryKind {
 };
 
 [[nodiscard]] const char* query_kind_name(QueryKind kind);
+// A timed-game (`control:`) query, solved by `gotiga solve` rather than checked.
+[[nodiscard]] bool is_control_query(QueryKind kind);
 
 struct CheckedQuery {
   std::int32_t index = 0;  // position in the input vector
