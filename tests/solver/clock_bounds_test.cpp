@@ -23,14 +23,6 @@ namespace {
 
 constexpr std::int32_t minus_infinity = DBM::minus_infinity_bound;
 
-std::unique_ptr<LoadedModel> model(const std::string& declarations, const std::vector<Tmpl>& templates,
-                                   const std::string& system, const std::vector<std::string>& queries) {
-  auto m = load_text(make_xml(declarations, templates, system), queries);
-  EXPECT_FALSE(m->diagnostics.has_errors()) << diagnostics_text(m->diagnostics);
-  EXPECT_EQ(m->queries.size(), queries.size());
-  return m;
-}
-
 solver::CheckOptions with_bounds(solver::Extrapolation e, bool local) {
   solver::CheckOptions o;
   o.extrapolation = e;
@@ -49,8 +41,8 @@ std::unique_ptr<LoadedModel> fischer(int n, const std::vector<std::string>& quer
           {"wait", "cs", "x > k && id == pid"},
           {"cs", "A", "", "", "id = 0"}},
          "const id_t pid"};
-  return model("const int N = " + std::to_string(n) + ";\ntypedef int[1,N] id_t;\nint[0,N] id = 0;", {p},
-               "system P;", queries);
+  return load_model("const int N = " + std::to_string(n) + ";\ntypedef int[1,N] id_t;\nint[0,N] id = 0;", {p},
+                    "system P;", queries);
 }
 
 }  // namespace
@@ -166,7 +158,7 @@ TEST(LocalClockBounds, ComparisonAfterAPathWithoutResetKeepsTheClock) {
          "clock x, y;",
          {{"A"}, {"B"}, {"C"}, {"D"}},
          {{"A", "B", "", "", "x = 0"}, {"B", "C", "x >= 5", "", "y = 0"}, {"C", "D", "x < 3"}}};
-  auto m = model("", {p}, "system P;", {"E<> P.D", "E<> P.C", "A[] P.C imply P.x >= 5"});
+  auto m = load_model("", {p}, "system P;", {"E<> P.D", "E<> P.C", "A[] P.C imply P.x >= 5"});
   for (bool l : {true, false})
     for (auto e : {solver::Extrapolation::lu_bounds, solver::Extrapolation::max_bounds})
       EXPECT_EQ(verdicts(*m, with_bounds(e, l)), "NSS") << "local " << l;
@@ -177,7 +169,8 @@ TEST(LocalClockBounds, ASharedClockKeepsTheBoundsOfEveryProcess) {
   // count in P's location B (P's own analysis gives −∞ there).
   Tmpl p{"P", "", {{"A", "", false, true}, {"B"}}, {{"A", "B", "", "", "x = 0"}}};
   Tmpl q{"Q", "", {{"Q0"}, {"Q1"}, {"Q2"}}, {{"Q0", "Q1", "x >= 5"}, {"Q1", "Q2", "x < 3"}}};
-  auto m = model("clock x;", {p, q}, "system P, Q;", {"E<> Q.Q2", "E<> Q.Q1 && P.B", "E<> P.A && x > 0"});
+  auto m =
+      load_model("clock x;", {p, q}, "system P, Q;", {"E<> Q.Q2", "E<> Q.Q1 && P.B", "E<> P.A && x > 0"});
   for (bool l : {true, false})
     for (auto e : {solver::Extrapolation::lu_bounds, solver::Extrapolation::max_bounds})
       EXPECT_EQ(verdicts(*m, with_bounds(e, l)), "NSN") << "local " << l;
@@ -190,9 +183,9 @@ TEST(LocalClockBounds, QueryConstantsCountWhereTheModelComparesNothing) {
          "clock x, y;",
          {{"A"}, {"B"}, {"C"}},
          {{"A", "B", "", "", "x = 0"}, {"B", "C", "x == 3", "", "y = 0"}}};
-  auto m =
-      model("", {p}, "system P;",
-            {"E<> P.C && P.y > 1 && P.x < 4", "E<> P.C && P.y > 1 && P.x < 5", "A[] P.C imply P.x >= 3"});
+  auto m = load_model(
+      "", {p}, "system P;",
+      {"E<> P.C && P.y > 1 && P.x < 4", "E<> P.C && P.y > 1 && P.x < 5", "A[] P.C imply P.x >= 3"});
   for (bool l : {true, false})
     for (auto e : {solver::Extrapolation::lu_bounds, solver::Extrapolation::max_bounds})
       EXPECT_EQ(verdicts(*m, with_bounds(e, l)), "NSS") << "local " << l;
@@ -204,7 +197,7 @@ TEST(LocalClockBounds, BroadcastReceiverGuardCountsBothWays) {
   // could stay behind although y = x <= 2 at the broadcast.
   Tmpl s{"S", "clock x;", {{"s0"}, {"s1"}}, {{"s0", "s1", "x >= 1 && x <= 2", "b!"}}};
   Tmpl r{"R", "clock y;", {{"r0"}, {"r1"}}, {{"r0", "r1", "y <= 2", "b?"}}};
-  auto m = model("broadcast chan b;", {s, r}, "system S, R;", {"E<> S.s1 && R.r1", "E<> S.s1 && R.r0"});
+  auto m = load_model("broadcast chan b;", {s, r}, "system S, R;", {"E<> S.s1 && R.r1", "E<> S.s1 && R.r0"});
   for (bool l : {true, false})
     for (auto e : {solver::Extrapolation::lu_bounds, solver::Extrapolation::max_bounds})
       EXPECT_EQ(verdicts(*m, with_bounds(e, l)), "SN") << "local " << l;
@@ -237,10 +230,10 @@ std::unique_ptr<LoadedModel> csma(int n, const std::vector<std::string>& queries
                 {"Retry", "Retry", "x < 2 * SIGMA", "busy?", "x = 0"},
                 {"Retry", "Retry", "x < 2 * SIGMA", "cd[id]?", "x = 0"}},
                "const id_t id"};
-  return model("const int N = " + std::to_string(n) +
-                   ";\nconst int LAMBDA = 808;\nconst int SIGMA = 26;\ntypedef int[1,N] id_t;\n"
-                   "chan begin, busy, end;\nchan cd[N + 1];\nint[1,N+1] j = 1;",
-               {bus, station}, "system Bus, Station;", queries);
+  return load_model("const int N = " + std::to_string(n) +
+                        ";\nconst int LAMBDA = 808;\nconst int SIGMA = 26;\ntypedef int[1,N] id_t;\n"
+                        "chan begin, busy, end;\nchan cd[N + 1];\nint[1,N+1] j = 1;",
+                    {bus, station}, "system Bus, Station;", queries);
 }
 }  // namespace
 

@@ -35,10 +35,7 @@ std::unique_ptr<LoadedModel> doors(const std::vector<std::string>& queries) {
                        {{"At0"}, {"At1"}, {"Done"}},
                        {{"At0", "At1", "open[0] && y >= 1", "", "y = 0"},
                         {"At1", "Done", "open[1] && y >= 1", "", "y = 0"}}});
-  auto m =
-      load_text(make_xml("bool open[2];\nclock total;", templates, "system Robot, Door0, Door1;"), queries);
-  EXPECT_FALSE(m->diagnostics.has_errors()) << diagnostics_text(m->diagnostics);
-  return m;
+  return load_model("bool open[2];\nclock total;", templates, "system Robot, Door0, Door1;", queries);
 }
 
 }  // namespace

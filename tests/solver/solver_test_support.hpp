@@ -157,4 +157,14 @@ inline std::string make_xml(const std::string& declarations, const std::vector<T
   return x;
 }
 
+// A hand-made model with its queries, expected to load without errors.
+inline std::unique_ptr<LoadedModel> load_model(const std::string& declarations,
+                                               const std::vector<Tmpl>& templates, const std::string& system,
+                                               const std::vector<std::string>& queries) {
+  auto m = load_text(make_xml(declarations, templates, system), queries);
+  EXPECT_FALSE(m->diagnostics.has_errors()) << diagnostics_text(m->diagnostics);
+  EXPECT_EQ(m->queries.size(), queries.size());
+  return m;
+}
+
 }  // namespace gotiga::testing

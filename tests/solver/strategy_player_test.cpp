@@ -121,6 +121,29 @@ TEST(StrategyPlayer, RobotDoorPassesUnharmed) {
   EXPECT_EQ(safe.failures, 0u) << safe.first_failure;
 }
 
+namespace {
+
+// Query 0 is won, and every run of its strategy reaches the goal in one step at `time`, taken by
+// the controller or by the environment.
+void expect_one_step_to_the_goal(const LoadedModel& m, std::uint64_t seed, int runs, const std::string& time,
+                                 bool by_controller) {
+  SolvedGame g = solve_game(m, 0);
+  ASSERT_TRUE(g.result.winning);
+  game::Strategy strategy = game::extract_strategy(*g.graph, g.result);
+  const game::Objective objective = game::objective_of(m.queries[0]);
+  game::StrategyPlayer player(*g.graph, objective, strategy);
+  std::mt19937_64 random(seed);
+  for (int r = 0; r < runs; ++r) {
+    const auto run = player.play(random);
+    ASSERT_EQ(run.outcome, game::RunOutcome::goal_reached) << player.describe(run);
+    ASSERT_EQ(run.steps.size(), 1u);
+    EXPECT_EQ(run.steps[0].time.to_string(), time);
+    EXPECT_EQ(run.steps[0].by_controller, by_controller);
+  }
+}
+
+}  // namespace
+
 TEST(StrategyPlayer, TiesAtTheBoundaryAreExact) {
   // The controller must move exactly at x == 1; the environment may move at
   // any x > 1, so it never gets the chance.
@@ -129,19 +152,7 @@ TEST(StrategyPlayer, TiesAtTheBoundaryAreExact) {
   t.edges.push_back({"A", "Bad", "x>1", "", "", "", false});
   auto m = load_text(make_xml("", {t}, "system P;"), {"control: A<> P.Goal"});
   ASSERT_FALSE(m->diagnostics.has_errors()) << diagnostics_text(m->diagnostics);
-  SolvedGame g = solve_game(*m, 0);
-  ASSERT_TRUE(g.result.winning);
-  game::Strategy strategy = game::extract_strategy(*g.graph, g.result);
-  const game::Objective objective = game::objective_of(m->queries[0]);
-  game::StrategyPlayer player(*g.graph, objective, strategy);
-  std::mt19937_64 random(1);
-  for (int r = 0; r < 50; ++r) {
-    const auto run = player.play(random);
-    ASSERT_EQ(run.outcome, game::RunOutcome::goal_reached) << player.describe(run);
-    ASSERT_EQ(run.steps.size(), 1u);
-    EXPECT_EQ(run.steps[0].time.to_string(), "1");
-    EXPECT_TRUE(run.steps[0].by_controller);
-  }
+  expect_one_step_to_the_goal(*m, 1, 50, "1", true);
 }
 
 TEST(StrategyPlayer, TheEnvironmentMovesAtTheControllersInstant) {
@@ -185,19 +196,7 @@ TEST(StrategyPlayer, ForcedTransitionsMoveTheEnvironment) {
   t.edges.push_back({"A", "Goal", "x==2", "", "", "", false});
   auto m = load_text(make_xml("", {t}, "system P;"), {"control: A<> P.Goal"});
   ASSERT_FALSE(m->diagnostics.has_errors()) << diagnostics_text(m->diagnostics);
-  SolvedGame g = solve_game(*m, 0);
-  ASSERT_TRUE(g.result.winning);
-  game::Strategy strategy = game::extract_strategy(*g.graph, g.result);
-  const game::Objective objective = game::objective_of(m->queries[0]);
-  game::StrategyPlayer player(*g.graph, objective, strategy);
-  std::mt19937_64 random(3);
-  for (int r = 0; r < 30; ++r) {
-    const auto run = player.play(random);
-    ASSERT_EQ(run.outcome, game::RunOutcome::goal_reached) << player.describe(run);
-    ASSERT_EQ(run.steps.size(), 1u);
-    EXPECT_EQ(run.steps[0].time.to_string(), "2");
-    EXPECT_FALSE(run.steps[0].by_controller);
-  }
+  expect_one_step_to_the_goal(*m, 3, 30, "2", false);
 }
 
 TEST(StrategyPlayer, BrokenStrategiesAreDetected) {
@@ -256,10 +255,6 @@ TEST(StrategyPlayer, SameSeedSameRuns) {
   EXPECT_EQ(runs(9), runs(9));
   EXPECT_NE(runs(9), runs(10));
 }
-
-namespace {
-
-}  // namespace
 
 TEST(StrategyPlayer, RandomWonGamesAreWonOnEveryRun) {
   std::mt19937 rng(20261213);
