@@ -256,6 +256,26 @@ struct ObserverRunner::State {
     return k;
   }
 
+  // A chain a && b && ... is a left-deep tree (thousands of conjuncts for a
+  // quantifier or a long conjunction): evaluated along its spine, left to
+  // right with short circuit, instead of one recursion per operand.
+  Time junction(const Expr& e) {
+    const bool conjunction = e.op == "&&" || e.op == "and";
+    auto same = [&](const Expr& x) {
+      return x.kind == Expr::binary &&
+             (conjunction ? x.op == "&&" || x.op == "and" : x.op == "||" || x.op == "or");
+    };
+    std::vector<const Expr*> operands;  // right operands, last first
+    const Expr* left = &e;
+    for (; same(*left); left = left->args[0].get()) operands.push_back(left->args[1].get());
+    operands.push_back(left);
+    for (auto it = operands.rbegin(); it != operands.rend(); ++it) {
+      const bool value = eval(**it) != Time(0);
+      if (value != conjunction) return Time(value ? 1 : 0);
+    }
+    return Time(conjunction ? 1 : 0);
+  }
+
   Time eval(const Expr& e) {
     switch (e.kind) {
       case Expr::number:
@@ -279,9 +299,7 @@ struct ObserverRunner::State {
       }
       case Expr::binary: {
         const std::string& op = e.op;
-        if (op == "&&" || op == "and")
-          return Time(eval(*e.args[0]) != Time(0) && eval(*e.args[1]) != Time(0));
-        if (op == "||" || op == "or") return Time(eval(*e.args[0]) != Time(0) || eval(*e.args[1]) != Time(0));
+        if (op == "&&" || op == "and" || op == "||" || op == "or") return junction(e);
         if (op == "imply") return Time(eval(*e.args[0]) == Time(0) || eval(*e.args[1]) != Time(0));
         Time a = eval(*e.args[0]);
         Time b = eval(*e.args[1]);

@@ -7,6 +7,7 @@
 #include <libxml/tree.h>
 
 #include <map>
+#include <memory>
 #include <regex>
 #include <set>
 #include <string>
@@ -57,6 +58,8 @@ inline void expect_valid_uppaal_xml(const std::string& xml, exporters::Profile p
   SCOPED_TRACE(context);
   xmlDocPtr doc = xmlReadMemory(xml.data(), static_cast<int>(xml.size()), "export.xml", nullptr,
                                 XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
+  // Freed on every return, the early ones of failed assertions too (LeakSanitizer).
+  const std::unique_ptr<xmlDoc, void (*)(xmlDocPtr)> owner(doc, xmlFreeDoc);
   ASSERT_NE(doc, nullptr) << "libxml2 rejects the export as not well-formed";
   ASSERT_NE(doc->intSubset, nullptr) << "no DOCTYPE";
   const std::string public_id = reinterpret_cast<const char*>(doc->intSubset->ExternalID);
@@ -162,7 +165,6 @@ inline void expect_valid_uppaal_xml(const std::string& xml, exporters::Profile p
     EXPECT_NE(n->type, XML_PI_NODE);
     for (xmlNodePtr c = n->children; c; c = c->next) stack.push_back(c);
   }
-  xmlFreeDoc(doc);
 }
 
 // Same declarations, locations, edges, labels, queries and controllability.

@@ -774,24 +774,28 @@ class Parser {
     }
     return c;
   }
-  // C precedence, loosest first.
-  ExprPtr binary_level(int level) {
+  // C precedence, loosest first. Precedence climbing: one frame per nested
+  // operand, not one per precedence level (eleven frames for every operand
+  // overflowed a sanitizer build's stack within the nesting limit).
+  ExprPtr binary_level(int min_level) {
     static const std::vector<std::vector<std::string_view>> levels = {
         {"||"},       {"&&"},       {"|"},      {"^"},          {"&"}, {"==", "!="}, {"<", "<=", ">=", ">"},
         {"<?", ">?"}, {"<<", ">>"}, {"+", "-"}, {"*", "/", "%"}};
-    if (level == static_cast<int>(levels.size())) return unary_expression();
-    ExprPtr e = binary_level(level + 1);
+    ExprPtr e = unary_expression();
     for (;;) {
-      bool matched = false;
-      for (auto o : levels[level]) {
-        if (at(o)) {
-          const Token& op = next();
-          e = binary(op, std::string(o), std::move(e), nested([&] { return binary_level(level + 1); }));
-          matched = true;
-          break;
-        }
-      }
-      if (!matched) return e;
+      int level = -1;
+      std::string_view name;
+      for (int l = static_cast<int>(levels.size()) - 1; l >= min_level && level < 0; --l)
+        for (auto o : levels[static_cast<std::size_t>(l)])
+          if (at(o)) {
+            level = l;
+            name = o;
+            break;
+          }
+      if (level < 0) return e;
+      const Token& op = next();
+      // The right operand binds tighter than `level`: left associative.
+      e = binary(op, std::string(name), std::move(e), nested([&] { return binary_level(level + 1); }));
     }
   }
   ExprPtr unary_expression() {
