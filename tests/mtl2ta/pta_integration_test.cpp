@@ -9,27 +9,13 @@
 #include "gotiga/models/language/checked_system.hpp"
 #include "gotiga/mtl2ta/composition.hpp"
 #include "gotiga/solver/checker/model_checker.hpp"
+#include "gotiga/synthesis/vocabulary.hpp"
 #include "test_support.hpp"
 
 namespace gotiga::mtl2ta::testing {
 namespace {
 
 const std::string example = std::string(GOTIGA_SOURCE_DIR) + "/examples/carrier-bot/";
-
-Vocabulary vocabulary_of(const golog::Theory& theory) {
-  Vocabulary v;
-  for (const auto& d : theory.domains()) v.domains.push_back({d.name, d.objects});
-  auto domains = [&](const std::vector<golog::DomainId>& params) {
-    std::vector<std::string> out;
-    for (golog::DomainId id : params) out.push_back(theory.domains()[static_cast<std::size_t>(id)].name);
-    return out;
-  };
-  for (const auto& f : theory.fluents()) v.fluents.push_back({f.name, domains(f.params)});
-  for (const auto& a : theory.actions())
-    (a.kind == golog::ActionKind::durative ? v.durative_actions : v.instant_actions)
-        .push_back({a.name, domains(a.params)});
-  return v;
-}
 
 bool satisfied(const models::Network& n, const std::string& query) {
   models::Diagnostics d;
@@ -49,8 +35,8 @@ TEST(PtaIntegration, CarrierBotObserversReadThePtaGlobals) {
   golog::CheckedProgram program = golog::load_program_file(example + "program.golog", d);
   golog::PtaResult pta = golog::translate(program, {}, d);
   ASSERT_FALSE(d.has_errors());
-  auto constraints =
-      ground_all(parse_constraint_file(example + "constraints.mtl", d), vocabulary_of(*program.theory), d);
+  auto constraints = ground_all(parse_constraint_file(example + "constraints.mtl", d),
+                                synthesis::mtl_vocabulary(*program.theory), d);
   ObserverSet set = compile_observers(constraints, d);
   ASSERT_FALSE(d.has_errors()) << d.all().front().format();
 

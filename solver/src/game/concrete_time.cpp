@@ -5,6 +5,13 @@
 
 namespace gotiga::solver::game::concrete {
 
+std::int32_t sampling_horizon(const ZoneGraph& graph) {
+  std::int32_t largest = 0;
+  for (auto b : graph.lower_bounds()) largest = std::max(largest, b);
+  for (auto b : graph.upper_bounds()) largest = std::max(largest, b);
+  return largest + 2;
+}
+
 using zones::DBM;
 using zones::Federation;
 

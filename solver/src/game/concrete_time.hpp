@@ -14,6 +14,10 @@
 
 namespace gotiga::solver::game::concrete {
 
+// How far an unbounded wait is sampled: beyond the largest clock constant
+// of `graph` (+2), no guard or invariant tells two instants apart.
+std::int32_t sampling_horizon(const ZoneGraph& graph);
+
 // x_i - x_j ≺ bound for the valuation, exactly.
 bool satisfies(const ClockValuation& v, std::uint32_t i, std::uint32_t j, zones::Bound bound);
 

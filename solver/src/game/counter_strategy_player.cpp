@@ -51,10 +51,7 @@ CounterStrategyPlayer::CounterStrategyPlayer(ZoneGraph& graph, const Objective& 
     throw std::invalid_argument(
         "the counter-strategy player plays environment strategies only (the game is won)");
   for (const auto& s : strategy.states) rules_[s.discrete] = &s;
-  std::int32_t largest = 0;
-  for (auto b : graph.lower_bounds()) largest = std::max(largest, b);
-  for (auto b : graph.upper_bounds()) largest = std::max(largest, b);
-  horizon_ = largest + 2;
+  horizon_ = concrete::sampling_horizon(graph);
 }
 
 CounterStrategyPlayer::~CounterStrategyPlayer() = default;

@@ -84,10 +84,7 @@ StrategyPlayer::StrategyPlayer(ZoneGraph& graph, const Objective& objective, con
   if (strategy.player != Strategy::Player::controller)
     throw std::invalid_argument("the strategy player plays controller strategies only (the game is lost)");
   for (const auto& s : strategy.states) rules_[s.discrete] = &s;
-  std::int32_t largest = 0;
-  for (auto b : graph.lower_bounds()) largest = std::max(largest, b);
-  for (auto b : graph.upper_bounds()) largest = std::max(largest, b);
-  horizon_ = largest + 2;
+  horizon_ = concrete::sampling_horizon(graph);
 }
 
 StrategyPlayer::~StrategyPlayer() = default;
