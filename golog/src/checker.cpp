@@ -26,14 +26,10 @@ using syntax::StmtKind;
 constexpr std::size_t grounding_budget = 4'000'000;
 
 // A name UPPAAL would not accept for a generated declaration: a word of the
-// shared list, a word libutap rejects that the list lacks (xor, string,
-// dynamic, spawn, exit, location, query), or one golog keeps out besides: the
-// old XTA words deadline and rate, TIGA's controller, and the property
-// language's A, E, M, max and min.
+// shared list, or one golog keeps out besides: the old XTA words deadline and
+// rate, TIGA's controller, and the property language's A, E, M, max and min.
 bool reserved_in_uppaal(const std::string& name) {
-  static const std::set<std::string> also = {"A",       "E",    "M",        "controller", "deadline",
-                                             "dynamic", "exit", "location", "max",        "min",
-                                             "query",   "rate", "spawn",    "string",     "xor"};
+  static const std::set<std::string> also = {"A", "E", "M", "controller", "deadline", "max", "min", "rate"};
   return models::is_uppaal_reserved_word(name) || also.count(name) > 0;
 }
 
