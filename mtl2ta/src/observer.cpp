@@ -242,6 +242,7 @@ void obligation(const FormulaPtr& alpha, const FormulaPtr& psi, Obligations& out
 
 struct BoolExpr;
 using BE = std::shared_ptr<const BoolExpr>;
+using models::language::Operator;
 struct BoolExpr {
   enum Kind { constant, variable, atom, negation, conjunction, disjunction } kind = constant;
   bool value = false;
@@ -322,19 +323,6 @@ struct Comparison {
   std::string holds;     // e.g. "obs_x2 <= 10", "gc > 3"
   std::string fails;     // its complement, e.g. "obs_x2 > 10", "gc <= 3"
 };
-std::string complement(const std::string& op) {
-  if (op == "<") return ">=";
-  if (op == "<=") return ">";
-  if (op == ">") return "<=";
-  return "<";
-}
-std::string mirrored(const std::string& op) {  // a op b  ==  b mirrored(op) a
-  if (op == "<") return ">";
-  if (op == "<=") return ">=";
-  if (op == ">") return "<";
-  return "<=";
-}
-
 class Program {
  public:
   Program(std::string prefix, const std::set<std::string>& plant_clocks)
@@ -384,31 +372,34 @@ class Program {
     }
     conditional_resets.emplace_back(clock, temp(condition, "r")->text);
   }
-  BE compare(const std::string& clock, const std::string& op, std::int64_t c) {
+  BE compare(const std::string& clock, Operator op, std::int64_t c) {
     max_constant = std::max(max_constant, c);
     return compare(clock, op, std::to_string(c));
   }
   // `clock op bound`: the clock is a name or a difference `x - y`, the bound an integer expression.
-  BE compare(const std::string& clock, const std::string& op, const std::string& bound) {
-    const std::string holds = clock + " " + op + " " + bound;
+  BE compare(const std::string& clock, Operator op, const std::string& bound) {
+    const std::string holds = clock + " " + std::string(spelling(op)) + " " + bound;
     if (auto it = comparisons_.find(holds); it != comparisons_.end()) return b_var(it->second);
     std::string v = fresh("c");
     temps.push_back(v);
     temp_set_.insert(v);
-    comparisons.push_back({v, holds, clock + " " + complement(op) + " " + bound});
+    comparisons.push_back(
+        {v, holds, clock + " " + std::string(spelling(negated_comparison(op))) + " " + bound});
     comparisons_[holds] = v;
     return b_var(v);
   }
   // clock − (reference) ∈ I as comparisons, for a clock that is exact (not for a pending-free state).
   BE in_interval(const std::string& clock, const Interval& iv) {
     BE r = b_const(true);
-    if (!iv.starts_at_zero()) r = b_and(r, compare(clock, iv.lower_open ? ">" : ">=", iv.lower));
-    if (iv.upper) r = b_and(r, compare(clock, iv.upper_open ? "<" : "<=", *iv.upper));
+    if (!iv.starts_at_zero())
+      r = b_and(r, compare(clock, iv.lower_open ? Operator::greater : Operator::greater_equal, iv.lower));
+    if (iv.upper)
+      r = b_and(r, compare(clock, iv.upper_open ? Operator::less : Operator::less_equal, *iv.upper));
     return r;
   }
   BE upper_ok(const std::string& clock, const Interval& iv) {
     if (!iv.upper) return b_const(true);
-    return compare(clock, iv.upper_open ? "<" : "<=", *iv.upper);
+    return compare(clock, iv.upper_open ? Operator::less : Operator::less_equal, *iv.upper);
   }
 
   // The value of a past formula at the current position.
@@ -528,13 +519,14 @@ class Program {
     auto source = [&](const models::language::Expr& x) { return a.text.substr(x.begin, x.end - x.begin); };
     if (!reads_clock(e)) return b_atom("(" + source(e) + ")");
     const auto& o = e.operands;
-    if (e.kind == ExprKind::unary && e.op == "!") return b_not(clock_atom(*o[0], a));
+    if (e.kind == ExprKind::unary && e.op == Operator::logical_not) return b_not(clock_atom(*o[0], a));
     if (e.kind == ExprKind::binary) {
-      if (e.op == "&&" || e.op == "and") return b_and(clock_atom(*o[0], a), clock_atom(*o[1], a));
-      if (e.op == "||" || e.op == "or") return b_or(clock_atom(*o[0], a), clock_atom(*o[1], a));
-      if (e.op == "imply") return b_or(b_not(clock_atom(*o[0], a)), clock_atom(*o[1], a));
-      const bool ordering = e.op == "<" || e.op == "<=" || e.op == ">" || e.op == ">=";
-      if (ordering || e.op == "==" || e.op == "!=") {
+      if (e.op == Operator::logical_and) return b_and(clock_atom(*o[0], a), clock_atom(*o[1], a));
+      if (e.op == Operator::logical_or) return b_or(clock_atom(*o[0], a), clock_atom(*o[1], a));
+      if (e.op == Operator::imply) return b_or(b_not(clock_atom(*o[0], a)), clock_atom(*o[1], a));
+      const bool ordering =
+          models::language::is_comparison(e.op) && e.op != Operator::equal && e.op != Operator::not_equal;
+      if (models::language::is_comparison(e.op)) {
         // clock op bound, or bound op clock (mirrored).
         const bool left = reads_clock(*o[0]);
         const models::language::Expr& clock = left ? *o[0] : *o[1];
@@ -546,13 +538,13 @@ class Program {
                                         std::to_string(bound.value) + ": clock constants are at most " +
                                         std::to_string(models::max_clock_constant) +
                                         " (the range of gotiga's clock zones)"};
-          auto with = [&](const std::string& op) {
+          auto with = [&](Operator op) {
             if (bound.kind == ExprKind::integer) return compare(c, op, bound.value);
             return compare(c, op, "(" + source(bound) + ")");
           };
-          if (ordering) return with(left ? e.op : mirrored(e.op));
-          BE equal = b_and(with(">="), with("<="));
-          return e.op == "==" ? equal : b_not(equal);
+          if (ordering) return with(left ? e.op : models::language::mirrored_comparison(e.op));
+          BE equal = b_and(with(Operator::greater_equal), with(Operator::less_equal));
+          return e.op == Operator::equal ? equal : b_not(equal);
         }
       }
     }
@@ -567,8 +559,8 @@ class Program {
     auto is_clock = [&](const models::language::Expr& x) {
       return x.kind == ExprKind::identifier && plant_clocks_.count(x.name) > 0;
     };
-    return is_clock(e) || (e.kind == ExprKind::binary && e.op == "-" && is_clock(*e.operands[0]) &&
-                           is_clock(*e.operands[1]));
+    return is_clock(e) || (e.kind == ExprKind::binary && e.op == Operator::subtract &&
+                           is_clock(*e.operands[0]) && is_clock(*e.operands[1]));
   }
 
   std::string prefix_;

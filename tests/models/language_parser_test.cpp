@@ -117,8 +117,8 @@ TEST(Parser, Labels) {
   EXPECT_EQ(u.size(), 4u);
   auto g = parse_expression(text("x > k && id == pid imply not b or c"), types, d);
   ASSERT_TRUE(g);
-  EXPECT_EQ(g->op, "imply");  // imply < or < and < not
-  EXPECT_EQ(g->operands[1]->op, "||");
+  EXPECT_EQ(spelling(g->op), "imply");  // imply < or < and < not
+  EXPECT_EQ(spelling(g->operands[1]->op), "||");
   EXPECT_FALSE(d.has_errors()) << gotiga::models::test::errors_of(d);
   Diagnostics bad;
   EXPECT_FALSE(parse_sync(text("c!!"), types, bad));
@@ -130,14 +130,14 @@ TEST(Parser, PrecedenceOfWordOperators) {
   auto e = parse_expression(text("forall (i : int[0,2]) a[i] && b imply i == j"), {}, d);
   ASSERT_TRUE(e);
   EXPECT_EQ(e->kind, ExprKind::quantifier);  // the body extends to the end
-  EXPECT_EQ(e->operands[0]->op, "imply");
+  EXPECT_EQ(spelling(e->operands[0]->op), "imply");
   auto t = parse_expression(text("a ? b : c = d"), {}, d);
   ASSERT_TRUE(t);
   EXPECT_EQ(t->kind, ExprKind::ternary);
   auto m = parse_expression(text("1 + 2 <? 3 * 4 < 5"), {}, d);
   ASSERT_TRUE(m);
-  EXPECT_EQ(m->op, "<");
-  EXPECT_EQ(m->operands[0]->op, "<?");
+  EXPECT_EQ(spelling(m->op), "<");
+  EXPECT_EQ(spelling(m->operands[0]->op), "<?");
   EXPECT_FALSE(d.has_errors());
 }
 

@@ -8,18 +8,6 @@ namespace gotiga::models::language {
 
 namespace {
 
-bool is_comparison(const std::string& op) {
-  return op == "<" || op == "<=" || op == "==" || op == "!=" || op == ">=" || op == ">";
-}
-std::string negate_comparison(const std::string& op) {
-  if (op == "<") return ">=";
-  if (op == "<=") return ">";
-  if (op == ">") return "<=";
-  if (op == ">=") return "<";
-  if (op == "==") return "!=";
-  return "==";
-}
-
 struct Builder {
   Compiler& c;
   Constraint& out;
@@ -109,14 +97,14 @@ struct Builder {
     while (!work.empty()) {
       auto [e, negated] = work.back();
       work.pop_back();
-      if (e->kind == ExprKind::unary && e->op == "!") {
+      if (e->kind == ExprKind::unary && e->op == Operator::logical_not) {
         work.emplace_back(e->operands[0].get(), !negated);
         continue;
       }
       if (e->kind == ExprKind::binary) {
-        bool is_and = e->op == "&&";
-        bool is_or = e->op == "||";
-        bool is_imply = e->op == "imply";
+        bool is_and = e->op == Operator::logical_and;
+        bool is_or = e->op == Operator::logical_or;
+        bool is_imply = e->op == Operator::imply;
         // Under negation && behaves as || and vice versa.
         if ((conjunction && ((is_and && !negated) || ((is_or || is_imply) && negated))) ||
             (!conjunction && ((is_or && !negated) || (is_and && negated) || (is_imply && !negated)))) {
@@ -138,10 +126,12 @@ struct Builder {
       out.has_deadlock = true;
       return add(n);
     }
-    if (e.kind == ExprKind::unary && e.op == "!") return node(*e.operands[0], !negated, scope);
-    if (e.kind == ExprKind::binary && (e.op == "&&" || e.op == "||" || e.op == "imply")) {
-      bool conjunction = (e.op == "&&") != negated;
-      if (e.op == "imply") conjunction = negated;
+    if (e.kind == ExprKind::unary && e.op == Operator::logical_not)
+      return node(*e.operands[0], !negated, scope);
+    if (e.kind == ExprKind::binary &&
+        (e.op == Operator::logical_and || e.op == Operator::logical_or || e.op == Operator::imply)) {
+      bool conjunction = (e.op == Operator::logical_and) != negated;
+      if (e.op == Operator::imply) conjunction = negated;
       std::vector<std::pair<const Expr*, bool>> items;
       flatten(e, negated, conjunction, items);
       std::vector<std::pair<const Expr*, bool>> plain;
@@ -179,15 +169,17 @@ struct Builder {
       if (n.children.size() == 1) return n.children.front();
       return add(std::move(n));
     }
-    if (e.kind == ExprKind::quantifier && e.op != "sum") {
+    if (e.kind == ExprKind::quantifier && e.op != Operator::sum) {
       TypePtr range = c.resolve_type(*e.bound_type, scope);
-      if (!range->is_value()) c.error(e.where, "the range of '" + e.op + "' must be a bounded integer type");
+      if (!range->is_value())
+        c.error(e.where, "the range of '" + std::string(spelling(e.op)) + "' must be a bounded integer type");
       constexpr std::int64_t max_unrolled = 100'000;
       if (static_cast<std::int64_t>(range->upper) - range->lower >= max_unrolled)
-        c.error(e.where, "'" + e.op + "' over clock constraints is unrolled once per value; its range " +
+        c.error(e.where, "'" + std::string(spelling(e.op)) +
+                             "' over clock constraints is unrolled once per value; its range " +
                              range->describe() + " has more than " + std::to_string(max_unrolled) +
                              " values");
-      bool conjunction = (e.op == "forall") != negated;
+      bool conjunction = (e.op == Operator::forall) != negated;
       ConstraintNode n;
       n.kind = conjunction ? ConstraintNode::Kind::conjunction : ConstraintNode::Kind::disjunction;
       for (std::int64_t v = range->lower; v <= range->upper; ++v) {
@@ -217,7 +209,9 @@ struct Builder {
   // clock-free subtree stays one term). A `+`/`-` chain is walked along its
   // left spine in a loop, testing each operand for clocks once (linear time).
   void linear(const Expr& e, int sign, std::vector<Term>& clocks, std::vector<Term>& discrete, Scope& scope) {
-    auto additive = [](const Expr& x) { return x.kind == ExprKind::binary && (x.op == "+" || x.op == "-"); };
+    auto additive = [](const Expr& x) {
+      return x.kind == ExprKind::binary && (x.op == Operator::add || x.op == Operator::subtract);
+    };
     if (additive(e)) {
       std::vector<const Expr*> spine;  // spine[k + 1] is the left operand of spine[k]
       const Expr* leftmost = &e;
@@ -243,15 +237,15 @@ struct Builder {
       else
         discrete.push_back({free == n ? leftmost : spine[free], sign});
       for (std::size_t k = std::min(free, n); k-- > 0;)
-        linear(*spine[k]->operands[1], spine[k]->op == "+" ? sign : -sign, clocks, discrete, scope);
+        linear(*spine[k]->operands[1], spine[k]->op == Operator::add ? sign : -sign, clocks, discrete, scope);
       return;
     }
     if (!c.mentions_clock(e, scope)) {
       discrete.push_back({&e, sign});
       return;
     }
-    if (e.kind == ExprKind::unary && (e.op == "-" || e.op == "+")) {
-      linear(*e.operands[0], e.op == "-" ? -sign : sign, clocks, discrete, scope);
+    if (e.kind == ExprKind::unary && (e.op == Operator::negate || e.op == Operator::unary_plus)) {
+      linear(*e.operands[0], e.op == Operator::negate ? -sign : sign, clocks, discrete, scope);
       return;
     }
     if (e.kind == ExprKind::identifier || e.kind == ExprKind::index || e.kind == ExprKind::member) {
@@ -334,7 +328,7 @@ struct Builder {
   }
 
   std::int32_t comparison(const Expr& e, bool negated, Scope& scope) {
-    std::string op = negated ? negate_comparison(e.op) : e.op;
+    const Operator op = negated ? negated_comparison(e.op) : e.op;
     if (e.operands[0]->kind == ExprKind::prime || e.operands[1]->kind == ExprKind::prime) {
       c.unanalysed("clock rate '" + expression_text(e, c.source_text) + "' (stopwatch/hybrid)", e.where);
       ConstraintNode n;
@@ -365,10 +359,12 @@ struct Builder {
     Expression X = plus.empty() ? zero : plus.front();
     Expression Y = minus.empty() ? zero : minus.front();
     // X - Y + D ~ 0
-    if (op == "<" || op == "<=") return clock_leaf(X, Y, op == "<", bound(discrete, -1, e, scope), e.where);
-    if (op == ">" || op == ">=") return clock_leaf(Y, X, op == ">", bound(discrete, +1, e, scope), e.where);
+    if (op == Operator::less || op == Operator::less_equal)
+      return clock_leaf(X, Y, op == Operator::less, bound(discrete, -1, e, scope), e.where);
+    if (op == Operator::greater || op == Operator::greater_equal)
+      return clock_leaf(Y, X, op == Operator::greater, bound(discrete, +1, e, scope), e.where);
     ConstraintNode n;
-    bool equal = op == "==";
+    bool equal = op == Operator::equal;
     n.kind = equal ? ConstraintNode::Kind::conjunction : ConstraintNode::Kind::disjunction;
     n.children.push_back(clock_leaf(X, Y, !equal, bound(discrete, -1, e, scope), e.where));
     n.children.push_back(clock_leaf(Y, X, !equal, bound(discrete, +1, e, scope), e.where));

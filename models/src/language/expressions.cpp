@@ -9,74 +9,111 @@ namespace {
 
 // `a op b` for constant operands; nullopt, with the reason in `why`, when the
 // operation fails (division by zero, a bad shift, a result beyond 64 bits).
-std::optional<std::int64_t> fold(const std::string& op, std::int64_t a, std::int64_t b, std::string& why) {
+std::optional<std::int64_t> fold(Operator op, std::int64_t a, std::int64_t b, std::string& why) {
   std::int64_t r = 0;
   auto overflow = [&]() -> std::optional<std::int64_t> {
-    why = "integer overflow: " + std::to_string(a) + " " + op + " " + std::to_string(b) +
-          " is outside the 64-bit range";
+    why = "integer overflow: " + std::to_string(a) + " " + std::string(spelling(op)) + " " +
+          std::to_string(b) + " is outside the 64-bit range";
     return std::nullopt;
   };
-  if (op == "+") return __builtin_add_overflow(a, b, &r) ? overflow() : r;
-  if (op == "-") return __builtin_sub_overflow(a, b, &r) ? overflow() : r;
-  if (op == "*") return __builtin_mul_overflow(a, b, &r) ? overflow() : r;
-  if (op == "/" || op == "%") {
-    if (b == 0) {
-      why = op == "/" ? "division by zero" : "modulo by zero";
-      return std::nullopt;
-    }
-    if (b == -1 && a == INT64_MIN) return overflow();
-    return op == "/" ? a / b : a % b;
+  switch (op) {
+    case Operator::add:
+      return __builtin_add_overflow(a, b, &r) ? overflow() : r;
+    case Operator::subtract:
+      return __builtin_sub_overflow(a, b, &r) ? overflow() : r;
+    case Operator::multiply:
+      return __builtin_mul_overflow(a, b, &r) ? overflow() : r;
+    case Operator::divide:
+    case Operator::modulo:
+      if (b == 0) {
+        why = op == Operator::divide ? "division by zero" : "modulo by zero";
+        return std::nullopt;
+      }
+      if (b == -1 && a == INT64_MIN) return overflow();
+      return op == Operator::divide ? a / b : a % b;
+    case Operator::bit_and:
+      return a & b;
+    case Operator::bit_or:
+      return a | b;
+    case Operator::bit_xor:
+      return a ^ b;
+    case Operator::shift_left:
+    case Operator::shift_right:
+      if (b < 0 || b > 62) {
+        why = "shift by " + std::to_string(b);
+        return std::nullopt;
+      }
+      if (op == Operator::shift_right) return a >> b;
+      if (a > (INT64_MAX >> b) || a < (INT64_MIN >> b)) return overflow();
+      return a * (std::int64_t{1} << b);
+    case Operator::minimum:
+      return std::min(a, b);
+    case Operator::maximum:
+      return std::max(a, b);
+    case Operator::less:
+      return a < b;
+    case Operator::less_equal:
+      return a <= b;
+    case Operator::equal:
+      return a == b;
+    case Operator::not_equal:
+      return a != b;
+    case Operator::greater_equal:
+      return a >= b;
+    case Operator::greater:
+      return a > b;
+    case Operator::logical_and:
+      return (a != 0) && (b != 0);
+    case Operator::logical_or:
+      return (a != 0) || (b != 0);
+    case Operator::imply:
+      return (a == 0) || (b != 0);
+    default:
+      break;
   }
-  if (op == "&") return a & b;
-  if (op == "|") return a | b;
-  if (op == "^") return a ^ b;
-  if (op == "<<" || op == ">>") {
-    if (b < 0 || b > 62) {
-      why = "shift by " + std::to_string(b);
-      return std::nullopt;
-    }
-    if (op == ">>") return a >> b;
-    if (a > (INT64_MAX >> b) || a < (INT64_MIN >> b)) return overflow();
-    return a * (std::int64_t{1} << b);
-  }
-  if (op == "<?") return std::min(a, b);
-  if (op == ">?") return std::max(a, b);
-  if (op == "<") return a < b;
-  if (op == "<=") return a <= b;
-  if (op == "==") return a == b;
-  if (op == "!=") return a != b;
-  if (op == ">=") return a >= b;
-  if (op == ">") return a > b;
-  if (op == "&&") return (a != 0) && (b != 0);
-  if (op == "||") return (a != 0) || (b != 0);
-  if (op == "imply") return (a == 0) || (b != 0);
-  why = "unknown operator '" + op + "'";
+  why = "unknown operator '" + std::string(spelling(op)) + "'";
   return std::nullopt;
 }
 
-Op arithmetic_op(const std::string& op) {
-  if (op == "+") return Op::add;
-  if (op == "-") return Op::sub;
-  if (op == "*") return Op::mul;
-  if (op == "/") return Op::div;
-  if (op == "%") return Op::mod;
-  if (op == "&") return Op::bit_and;
-  if (op == "|") return Op::bit_or;
-  if (op == "^") return Op::bit_xor;
-  if (op == "<<") return Op::shift_left;
-  if (op == ">>") return Op::shift_right;
-  if (op == "<?") return Op::minimum;
-  if (op == ">?") return Op::maximum;
-  if (op == "<") return Op::less;
-  if (op == "<=") return Op::less_equal;
-  if (op == "==") return Op::equal;
-  if (op == "!=") return Op::not_equal;
-  if (op == ">=") return Op::greater_equal;
-  return Op::greater;
-}
-
-bool is_comparison(const std::string& op) {
-  return op == "<" || op == "<=" || op == "==" || op == "!=" || op == ">=" || op == ">";
+Op arithmetic_op(Operator op) {
+  switch (op) {
+    case Operator::add:
+      return Op::add;
+    case Operator::subtract:
+      return Op::sub;
+    case Operator::multiply:
+      return Op::mul;
+    case Operator::divide:
+      return Op::div;
+    case Operator::modulo:
+      return Op::mod;
+    case Operator::bit_and:
+      return Op::bit_and;
+    case Operator::bit_or:
+      return Op::bit_or;
+    case Operator::bit_xor:
+      return Op::bit_xor;
+    case Operator::shift_left:
+      return Op::shift_left;
+    case Operator::shift_right:
+      return Op::shift_right;
+    case Operator::minimum:
+      return Op::minimum;
+    case Operator::maximum:
+      return Op::maximum;
+    case Operator::less:
+      return Op::less;
+    case Operator::less_equal:
+      return Op::less_equal;
+    case Operator::equal:
+      return Op::equal;
+    case Operator::not_equal:
+      return Op::not_equal;
+    case Operator::greater_equal:
+      return Op::greater_equal;
+    default:
+      return Op::greater;
+  }
 }
 
 // Operations that fail at run time (their instruction carries an error site).
@@ -453,19 +490,20 @@ Operand Compiler::compile_unary(const Expr& e, Scope& scope) {
   Operand a = value(*e.operands[0], scope);
   Operand o;
   o.start = a.start;
-  o.type = e.op == "!" ? make_boolean() : make_integer(default_int_lower, default_int_upper);
+  o.type =
+      e.op == Operator::logical_not ? make_boolean() : make_integer(default_int_lower, default_int_upper);
   std::optional<std::int64_t> c;
   if (a.constant) {
-    if (e.op == "-") {
+    if (e.op == Operator::negate) {
       if (*a.constant == INT64_MIN)
         error(e.where, "integer overflow: -(" + std::to_string(*a.constant) +
                            ") is outside the 64-bit range in the constant expression '" +
                            expression_excerpt(e, source_text) + "'");
       c = -*a.constant;
     }
-    if (e.op == "+") c = *a.constant;
-    if (e.op == "!") c = *a.constant == 0;
-    if (e.op == "~") c = ~*a.constant;
+    if (e.op == Operator::unary_plus) c = *a.constant;
+    if (e.op == Operator::logical_not) c = *a.constant == 0;
+    if (e.op == Operator::bit_not) c = ~*a.constant;
   }
   if (c) {
     truncate(o.start);
@@ -473,10 +511,10 @@ Operand Compiler::compile_unary(const Expr& e, Scope& scope) {
     o.constant = c;
     return o;
   }
-  if (e.op == "-") emit(Op::neg, 0, 0, 0, operation_site(e));
-  if (e.op == "!") emit(Op::logical_not);
-  if (e.op == "~") emit(Op::bit_not);
-  if (e.op == "+") o.type = a.type;
+  if (e.op == Operator::negate) emit(Op::neg, 0, 0, 0, operation_site(e));
+  if (e.op == Operator::logical_not) emit(Op::logical_not);
+  if (e.op == Operator::bit_not) emit(Op::bit_not);
+  if (e.op == Operator::unary_plus) o.type = a.type;
   return o;
 }
 
@@ -490,15 +528,15 @@ Operand Compiler::compile_binary(const Expr& e, Scope& scope) {
     spine.push_back(leftmost);
     leftmost = leftmost->operands[0].get();
   }
-  Operand a = spine.back()->op == "," ? compile(*leftmost, scope) : value(*leftmost, scope);
+  Operand a = spine.back()->op == Operator::comma ? compile(*leftmost, scope) : value(*leftmost, scope);
   for (auto it = spine.rbegin(); it != spine.rend(); ++it) a = compile_binary_step(**it, std::move(a), scope);
   return a;
 }
 
 // `e` = `left op right` with `left` already compiled to `a`.
 Operand Compiler::compile_binary_step(const Expr& e, Operand a, Scope& scope) {
-  const std::string& op = e.op;
-  if (op == ",") {
+  const Operator op = e.op;
+  if (op == Operator::comma) {
     if (a.kind == Operand::Kind::value || a.kind == Operand::Kind::address) emit(Op::pop);
     Operand b = value(*e.operands[1], scope);
     b.start = a.start;
@@ -506,9 +544,9 @@ Operand Compiler::compile_binary_step(const Expr& e, Operand a, Scope& scope) {
     return b;
   }
   std::string why;
-  if (op == "&&" || op == "||" || op == "imply") {
+  if (op == Operator::logical_and || op == Operator::logical_or || op == Operator::imply) {
     std::int32_t jump_at = pc();
-    emit(op == "||" ? Op::jump_if_not_zero : Op::jump_if_zero);
+    emit(op == Operator::logical_or ? Op::jump_if_not_zero : Op::jump_if_zero);
     Operand b = value(*e.operands[1], scope);
     Operand o;
     o.start = a.start;
@@ -523,7 +561,7 @@ Operand Compiler::compile_binary_step(const Expr& e, Operand a, Scope& scope) {
     std::int32_t skip = pc();
     emit(Op::jump);
     sys_.program.code[jump_at].a = pc();
-    emit(Op::push, op == "&&" ? 0 : 1);
+    emit(Op::push, op == Operator::logical_and ? 0 : 1);
     sys_.program.code[skip].a = pc();
     return o;
   }
@@ -587,7 +625,7 @@ Operand Compiler::compile_assignment(const Expr& e, Scope& scope) {
   std::int32_t s = site(e.where, "assignment to '" + expression_text(lhs, source_text) + "'");
   auto sa = static_address(sys_.program, t);
   if (!t.type->is_value()) {
-    if (e.op != "=") error(e.where, "compound assignment to an array or struct");
+    if (e.op != Operator::assign) error(e.where, "compound assignment to an array or struct");
     Operand src = compile(*e.operands[1], scope);
     if (src.kind != Operand::Kind::address || !same_shape(*src.type, *t.type))
       error(e.operands[1]->where, "expected a value of type " + t.type->describe() + " to assign");
@@ -602,17 +640,17 @@ Operand Compiler::compile_assignment(const Expr& e, Scope& scope) {
     truncate(t.start);
     Op load_op = sa->first == Space::state ? Op::load_state : Op::load_frame;
     Op store_op = sa->first == Space::state ? Op::store_state : Op::store_frame;
-    if (e.op != "=") emit(load_op, sa->second);
+    if (e.op != Operator::assign) emit(load_op, sa->second);
     value(*e.operands[1], scope);
-    if (e.op != "=") emit_compound_operation(e);
+    if (e.op != Operator::assign) emit_compound_operation(e);
     emit(store_op, sa->second, 0, 0, s);
   } else {
-    if (e.op != "=") {
+    if (e.op != Operator::assign) {
       emit(Op::dup);
       emit(Op::load_indirect);
     }
     value(*e.operands[1], scope);
-    if (e.op != "=") emit_compound_operation(e);
+    if (e.op != Operator::assign) emit_compound_operation(e);
     emit(Op::store_indirect, 0, 0, 0, s);
   }
   Operand o;
@@ -623,21 +661,22 @@ Operand Compiler::compile_assignment(const Expr& e, Scope& scope) {
 
 // The operation of a compound assignment `x op= v` (old value and v on the stack).
 void Compiler::emit_compound_operation(const Expr& e) {
-  Op code = arithmetic_op(e.op.substr(0, e.op.size() - 1));
+  Op code = arithmetic_op(compound_operation(e.op));
   emit(code, 0, 0, 0, can_fail(code) ? operation_site(e) : -1);
 }
 
 Operand Compiler::compile_increment(const Expr& e, Scope& scope) {
   const Expr& target = *e.operands[0];
   if (!mode.side_effects)
-    error(e.where, "a " + mode.context + " must be side-effect free: '" + e.op + "' on '" +
-                       expression_text(target, source_text) + "'");
+    error(e.where, "a " + mode.context + " must be side-effect free: '" + std::string(spelling(e.op)) +
+                       "' on '" + expression_text(target, source_text) + "'");
   Operand t = lvalue(target, scope);
   if (t.kind == Operand::Kind::clock || !t.type->is_value())
-    error(e.where, "'" + e.op + "' needs an integer variable");
+    error(e.where, "'" + std::string(spelling(e.op)) + "' needs an integer variable");
   if (t.space != Space::frame) writes_state = true;
-  std::int32_t s = site(e.where, "'" + e.op + "' on '" + expression_text(target, source_text) + "'");
-  emit(Op::add_indirect, e.op == "++" ? 1 : -1, e.postfix ? 1 : 0, 0, s);
+  std::int32_t s = site(
+      e.where, "'" + std::string(spelling(e.op)) + "' on '" + expression_text(target, source_text) + "'");
+  emit(Op::add_indirect, e.op == Operator::increment ? 1 : -1, e.postfix ? 1 : 0, 0, s);
   Operand o;
   o.start = t.start;
   o.type = t.type;
@@ -880,7 +919,8 @@ Operand Compiler::compile_call(const Expr& e, Scope& scope) {
 Operand Compiler::compile_quantifier(const Expr& e, Scope& scope) {
   if (!frame) error(e.where, "quantifier outside an expression");
   TypePtr range = resolve_type(*e.bound_type, scope);
-  if (!range->is_value()) error(e.where, "the range of '" + e.op + "' must be a bounded integer type");
+  if (!range->is_value())
+    error(e.where, "the range of '" + std::string(spelling(e.op)) + "' must be a bounded integer type");
   Scope& inner = *scopes().make(&scope);
   std::int32_t slot = frame->allocate(1, FrameSlotRange{});
   Symbol s;
@@ -893,9 +933,9 @@ Operand Compiler::compile_quantifier(const Expr& e, Scope& scope) {
   inner.symbols[e.name] = s;
   Operand o;
   o.start = pc();
-  o.type = e.op == "sum" ? make_integer(default_int_lower, default_int_upper) : make_boolean();
+  o.type = e.op == Operator::sum ? make_integer(default_int_lower, default_int_upper) : make_boolean();
   // slot = lower; acc (sum) = 0
-  if (e.op == "sum") emit(Op::push, 0);
+  if (e.op == Operator::sum) emit(Op::push, 0);
   emit(Op::push, range->lower);
   emit(Op::store_frame, slot);
   emit(Op::pop);
@@ -907,11 +947,11 @@ Operand Compiler::compile_quantifier(const Expr& e, Scope& scope) {
   emit(Op::jump_if_not_zero);
   value(*e.operands[0], inner);
   std::int32_t early = -1;
-  if (e.op == "sum") {
+  if (e.op == Operator::sum) {
     emit(Op::add, 0, 0, 0, operation_site(e));
   } else {
     early = pc();
-    emit(e.op == "forall" ? Op::jump_if_zero : Op::jump_if_not_zero);
+    emit(e.op == Operator::forall ? Op::jump_if_zero : Op::jump_if_not_zero);
   }
   emit(Op::load_frame, slot);
   emit(Op::push, 1);
@@ -920,12 +960,12 @@ Operand Compiler::compile_quantifier(const Expr& e, Scope& scope) {
   emit(Op::pop);
   emit(Op::jump, loop, 0, 0, operation_site(e));
   sys_.program.code[exit_jump].a = pc();
-  if (e.op != "sum") {
-    emit(Op::push, e.op == "forall" ? 1 : 0);
+  if (e.op != Operator::sum) {
+    emit(Op::push, e.op == Operator::forall ? 1 : 0);
     std::int32_t done = pc();
     emit(Op::jump);
     sys_.program.code[early].a = pc();
-    emit(Op::push, e.op == "forall" ? 0 : 1);
+    emit(Op::push, e.op == Operator::forall ? 0 : 1);
     sys_.program.code[done].a = pc();
   }
   return o;

@@ -678,9 +678,9 @@ class Parser {
     e->end = at_token.offset + at_token.text.size();
     return e;
   }
-  ExprPtr binary(const Token& op, std::string name, ExprPtr a, ExprPtr b) {
+  ExprPtr binary(const Token& op, Operator kind, ExprPtr a, ExprPtr b) {
     auto e = make(ExprKind::binary, op);
-    e->op = std::move(name);
+    e->op = kind;
     e->begin = a->begin;
     e->end = b->end;
     e->operands.push_back(std::move(a));
@@ -698,7 +698,7 @@ class Parser {
     ExprPtr e = expression();
     while (at(",")) {
       const Token& op = next();
-      e = binary(op, ",", std::move(e), nested([&] { return expression(); }));
+      e = binary(op, Operator::comma, std::move(e), nested([&] { return expression(); }));
     }
     return e;
   }
@@ -710,7 +710,7 @@ class Parser {
     ExprPtr e = or_word_expression();
     if (at("imply")) {
       const Token& op = next();
-      e = binary(op, "imply", std::move(e), nested([&] { return imply_expression(); }));
+      e = binary(op, Operator::imply, std::move(e), nested([&] { return imply_expression(); }));
     }
     return e;
   }
@@ -718,7 +718,7 @@ class Parser {
     ExprPtr e = and_word_expression();
     while (at("or")) {
       const Token& op = next();
-      e = binary(op, "||", std::move(e), nested([&] { return and_word_expression(); }));
+      e = binary(op, Operator::logical_or, std::move(e), nested([&] { return and_word_expression(); }));
     }
     return e;
   }
@@ -726,7 +726,7 @@ class Parser {
     ExprPtr e = not_word_expression();
     while (at("and")) {
       const Token& op = next();
-      e = binary(op, "&&", std::move(e), nested([&] { return not_word_expression(); }));
+      e = binary(op, Operator::logical_and, std::move(e), nested([&] { return not_word_expression(); }));
     }
     return e;
   }
@@ -734,7 +734,7 @@ class Parser {
     if (at("not")) {
       const Token& op = next();
       auto e = make(ExprKind::unary, op);
-      e->op = "!";
+      e->op = Operator::logical_not;
       e->operands.push_back(nested([&] { return not_word_expression(); }));
       close(*e);
       return e;
@@ -743,13 +743,22 @@ class Parser {
   }
   ExprPtr assignment_expression() {
     ExprPtr lhs = ternary_expression();
-    static constexpr std::array<std::string_view, 12> ops = {
-        "=", ":=", "+=", "-=", "*=", "/=", "%=", "&=", "|=", "^=", "<<=", ">>="};
-    for (auto o : ops) {
-      if (at(o)) {
+    static constexpr std::array<Operator, 11> ops = {Operator::assign,
+                                                     Operator::add_assign,
+                                                     Operator::subtract_assign,
+                                                     Operator::multiply_assign,
+                                                     Operator::divide_assign,
+                                                     Operator::modulo_assign,
+                                                     Operator::and_assign,
+                                                     Operator::or_assign,
+                                                     Operator::xor_assign,
+                                                     Operator::shift_left_assign,
+                                                     Operator::shift_right_assign};
+    for (Operator o : ops) {
+      if (at(spelling(o)) || (o == Operator::assign && at(":="))) {
         const Token& op = next();
         auto e = make(ExprKind::assignment, op);
-        e->op = o == ":=" ? "=" : std::string(o);
+        e->op = o;
         e->begin = lhs->begin;
         e->operands.push_back(std::move(lhs));
         e->operands.push_back(nested([&] { return assignment_expression(); }));
@@ -778,24 +787,33 @@ class Parser {
   // operand, not one per precedence level (eleven frames for every operand
   // overflowed a sanitizer build's stack within the nesting limit).
   ExprPtr binary_level(int min_level) {
-    static const std::vector<std::vector<std::string_view>> levels = {
-        {"||"},       {"&&"},       {"|"},      {"^"},          {"&"}, {"==", "!="}, {"<", "<=", ">=", ">"},
-        {"<?", ">?"}, {"<<", ">>"}, {"+", "-"}, {"*", "/", "%"}};
+    static const std::vector<std::vector<Operator>> levels = {
+        {Operator::logical_or},
+        {Operator::logical_and},
+        {Operator::bit_or},
+        {Operator::bit_xor},
+        {Operator::bit_and},
+        {Operator::equal, Operator::not_equal},
+        {Operator::less, Operator::less_equal, Operator::greater_equal, Operator::greater},
+        {Operator::minimum, Operator::maximum},
+        {Operator::shift_left, Operator::shift_right},
+        {Operator::add, Operator::subtract},
+        {Operator::multiply, Operator::divide, Operator::modulo}};
     ExprPtr e = unary_expression();
     for (;;) {
       int level = -1;
-      std::string_view name;
+      Operator kind = Operator::none;
       for (int l = static_cast<int>(levels.size()) - 1; l >= min_level && level < 0; --l)
-        for (auto o : levels[static_cast<std::size_t>(l)])
-          if (at(o)) {
+        for (Operator o : levels[static_cast<std::size_t>(l)])
+          if (at(spelling(o))) {
             level = l;
-            name = o;
+            kind = o;
             break;
           }
       if (level < 0) return e;
       const Token& op = next();
       // The right operand binds tighter than `level`: left associative.
-      e = binary(op, std::string(name), std::move(e), nested([&] { return binary_level(level + 1); }));
+      e = binary(op, kind, std::move(e), nested([&] { return binary_level(level + 1); }));
     }
   }
   ExprPtr unary_expression() {
@@ -803,7 +821,10 @@ class Parser {
     if (t.is("-") || t.is("+") || t.is("!") || t.is("~")) {
       next();
       auto e = make(ExprKind::unary, t);
-      e->op = std::string(t.text);
+      e->op = t.is("-")   ? Operator::negate
+              : t.is("+") ? Operator::unary_plus
+              : t.is("!") ? Operator::logical_not
+                          : Operator::bit_not;
       e->operands.push_back(nested([&] { return unary_expression(); }));
       close(*e);
       return e;
@@ -811,7 +832,7 @@ class Parser {
     if (t.is("++") || t.is("--")) {
       next();
       auto e = make(ExprKind::increment, t);
-      e->op = std::string(t.text);
+      e->op = t.is("++") ? Operator::increment : Operator::decrement;
       e->postfix = false;
       e->operands.push_back(nested([&] { return unary_expression(); }));
       close(*e);
@@ -863,7 +884,7 @@ class Parser {
       } else if (t.is("++") || t.is("--")) {
         next();
         auto x = make(ExprKind::increment, t);
-        x->op = std::string(t.text);
+        x->op = t.is("++") ? Operator::increment : Operator::decrement;
         x->postfix = true;
         x->begin = e->begin;
         x->operands.push_back(std::move(e));
@@ -921,8 +942,8 @@ class Parser {
     if (t.is("forall") || t.is("exists") || t.is("sum")) {
       next();
       auto e = make(ExprKind::quantifier, t);
-      e->op = std::string(t.text);
-      expect("(", "'(' after " + e->op);
+      e->op = t.is("forall") ? Operator::forall : t.is("exists") ? Operator::exists : Operator::sum;
+      expect("(", "'(' after " + std::string(t.text));
       e->name = identifier("a bound variable name");
       expect(":", "':' after the bound variable");
       e->bound_type = type("a range type");

@@ -589,7 +589,8 @@ class SystemBuilder {
   UpdateStep update_step(const Expr& u, Scope& scope) {
     UpdateStep step;
     if (u.kind == ExprKind::assignment && c_.mentions_clock(*u.operands[0], scope)) {
-      if (u.op != "=") c_.error(u.where, "clocks can only be reset with '=' (found '" + u.op + "')");
+      if (u.op != Operator::assign)
+        c_.error(u.where, "clocks can only be reset with '=' (found '" + std::string(spelling(u.op)) + "')");
       Mode m;
       m.context = "clock reset";
       step.kind = UpdateStep::Kind::clock_reset;

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "gotiga/models/diagnostics.hpp"
@@ -16,29 +17,128 @@ namespace gotiga::models::language {
 struct TypeSyntax;
 using TypeSyntaxPtr = std::shared_ptr<const TypeSyntax>;
 
+// The operators of the language. operator_syntax() gives each its UPPAAL
+// spelling and precedence; the parser, the printer (printer.hpp), the checker
+// and the compiler all go through it, so no module compares operator text.
+enum class Operator : std::uint8_t {
+  none,
+  // unary (ExprKind::unary)
+  negate,
+  unary_plus,
+  logical_not,  // also the word `not`
+  bit_not,
+  // binary (ExprKind::binary)
+  comma,
+  imply,
+  logical_or,   // also the word `or`
+  logical_and,  // also the word `and`
+  bit_or,
+  bit_xor,
+  bit_and,
+  equal,
+  not_equal,
+  less,
+  less_equal,
+  greater_equal,
+  greater,
+  minimum,  // <?
+  maximum,  // >?
+  shift_left,
+  shift_right,
+  add,
+  subtract,
+  multiply,
+  divide,
+  modulo,
+  // assignment (ExprKind::assignment; `:=` is `=`)
+  assign,
+  add_assign,
+  subtract_assign,
+  multiply_assign,
+  divide_assign,
+  modulo_assign,
+  and_assign,
+  or_assign,
+  xor_assign,
+  shift_left_assign,
+  shift_right_assign,
+  // ExprKind::increment (prefix or postfix: Expr::postfix)
+  increment,
+  decrement,
+  // ExprKind::quantifier
+  forall,
+  exists,
+  sum,
+};
+
+// Precedence levels, loosest first, as UPPAAL's parser binds them. The word
+// operators `or`/`and`/`not` parse looser than assignment but are stored as
+// `||`/`&&`/`!`, which print at their symbol's level.
+enum class Precedence : std::uint8_t {
+  comma = 1,
+  imply,       // right associative
+  assignment,  // right associative
+  ternary,     // right associative
+  logical_or,
+  logical_and,
+  bit_or,
+  bit_xor,
+  bit_and,
+  equality,
+  relation,
+  min_max,
+  shift,
+  additive,
+  multiplicative,
+  unary,
+  postfix,  // calls, indexing, members, postfix ++/--, prime
+  primary,  // literals, names, quantifiers (their body is parenthesised)
+};
+
+struct OperatorSyntax {
+  std::string_view spelling;  // UPPAAL's spelling ("&&", "imply", "<?", "forall")
+  Precedence precedence;
+};
+
+[[nodiscard]] const OperatorSyntax& operator_syntax(Operator op);
+[[nodiscard]] inline std::string_view spelling(Operator op) {
+  return operator_syntax(op).spelling;
+}
+[[nodiscard]] inline Precedence precedence(Operator op) {
+  return operator_syntax(op).precedence;
+}
+
+// <, <=, ==, !=, >=, >.
+[[nodiscard]] bool is_comparison(Operator op);
+// The comparison true exactly when `op` is false (< ↔ >=, == ↔ !=).
+[[nodiscard]] Operator negated_comparison(Operator op);
+// The comparison with its operands swapped (< ↔ >, <= ↔ >=, == and != stay).
+[[nodiscard]] Operator mirrored_comparison(Operator op);
+// The arithmetic of a compound assignment (`+=` → `+`); `assign` → none.
+[[nodiscard]] Operator compound_operation(Operator op);
+
 enum class ExprKind {
   integer,     // value
   real,        // text in `name` (double literal: an unanalysed construct)
   boolean,     // value 0/1
   string,      // text in `name`
   identifier,  // name
-  unary,       // op in {"-", "+", "!", "~"}; operands[0]
-  binary,      // op in
-           // {"+","-","*","/","%","&","|","^","<<",">>","<?",">?","<","<=","==","!=",">=",">","&&","||","imply"}
+  unary,       // op: negate, unary_plus, logical_not, bit_not; operands[0]
+  binary,      // op: comma .. modulo
   ternary,     // operands: condition, then, else
-  assignment,  // op in {"=","+=","-=","*=","/=","%=","&=","|=","^=","<<=",">>="} (":=" is "=")
-  increment,   // op "++" or "--"; postfix flag
+  assignment,  // op: assign .. shift_right_assign
+  increment,   // op: increment or decrement; postfix flag
   call,        // operands[0] = callee, then the arguments
   index,       // operands: base, index
   member,      // operands[0] = base; name = field / location / variable
-  quantifier,  // op in {"forall","exists","sum"}; name = bound variable; bound_type; operands[0] = body
+  quantifier,  // op: forall, exists, sum; name = bound variable; bound_type; operands[0] = body
   prime,       // operands[0]' (clock rate in invariants: `x' == e`)
   deadlock,    // the `deadlock` predicate (queries only)
 };
 
 struct Expr {
   ExprKind kind = ExprKind::integer;
-  std::string op;
+  Operator op = Operator::none;
   std::string name;
   std::int64_t value = 0;
   bool postfix = false;
