@@ -6,7 +6,7 @@
 #include <spdlog/spdlog.h>
 
 #include <iostream>
-#include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -17,6 +17,7 @@
 #include "gotiga/exporters/uppaal_xml.hpp"
 #include "gotiga/golog/checker.hpp"
 #include "gotiga/importers/uppaal_xml.hpp"
+#include "gotiga/models/declaration_edit.hpp"
 #include "gotiga/models/file_io.hpp"
 #include "gotiga/models/language/checked_system.hpp"
 #include "gotiga/models/text.hpp"
@@ -33,12 +34,15 @@ namespace {
 void check_against_platform(const std::vector<mtl2ta::Constraint>& constraints,
                             const mtl2ta::ObserverSet& set, const models::Network& platform,
                             const std::string& platform_file, models::Diagnostics& diagnostics) {
-  const std::string& decls = platform.declarations.text;
+  models::language::TypeNames types;
+  std::set<std::string> globals;
+  for (const auto& d :
+       models::declared_names(platform.declarations, models::language::DeclarationContext::global, types))
+    globals.insert(d.name);
   for (const auto& c : constraints)
     for (const auto& a : mtl2ta::atoms_of(*c.formula)) {
       if (a.kind != mtl2ta::AtomKind::identifier) continue;
-      std::regex declared("\\b" + a.name + "\\b");
-      if (!std::regex_search(decls, declared))
+      if (!globals.count(a.name))
         diagnostics.error(a.where, "'" + a.name +
                                        "' is neither a fluent of the program nor a global of the platform " +
                                        platform_file);

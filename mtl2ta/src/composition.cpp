@@ -1,9 +1,9 @@
 #include "gotiga/mtl2ta/composition.hpp"
 
 #include <map>
-#include <regex>
 #include <set>
 
+#include "gotiga/models/declaration_edit.hpp"
 #include "gotiga/models/label_edit.hpp"
 #include "gotiga/models/text.hpp"
 
@@ -14,15 +14,6 @@ namespace {
 struct LocationRef {
   std::string process, location, template_name, variable;
 };
-
-// Process name → template name, from `P = T(...)` in the system declarations.
-std::map<std::string, std::string> instances(const std::string& system) {
-  std::map<std::string, std::string> out;
-  static const std::regex inst(R"((\w+)\s*(?:\([^)]*\))?\s*=\s*(\w+)\s*\()");
-  for (auto it = std::sregex_iterator(system.begin(), system.end(), inst); it != std::sregex_iterator(); ++it)
-    out[(*it)[1]] = (*it)[2];
-  return out;
-}
 
 }  // namespace
 
@@ -36,30 +27,29 @@ CompositionReport compose_observers(models::Network& plant, ObserverSet observer
   const std::string turn = observers.names.turn_variable(), step = observers.names.step_channel();
 
   // Names beginning with the prefix belong to the observers (protocol, verdicts, their locals).
-  const std::regex used("\\b" + prefix + "\\w+");
-  std::smatch clash;
-  if (std::regex_search(plant.declarations.text, clash, used)) {
-    diagnostics.error(where, "the plant declares '" + clash.str() + "': names beginning with " + prefix +
-                                 " are reserved for the observers");
-    return report;
-  }
+  for (const models::NameToken& n : models::name_tokens(plant.declarations.text))
+    if (n.name.size() > prefix.size() && n.name.starts_with(prefix)) {
+      diagnostics.error(where, "the plant declares '" + std::string(n.name) + "': names beginning with " +
+                                   prefix + " are reserved for the observers");
+      return report;
+    }
   std::vector<bool> is_plant(plant.templates.size(), options.plant_templates.empty());
   for (std::size_t t : options.plant_templates)
     if (t < is_plant.size()) is_plant[t] = true;
 
   // Location atoms {P.l}: find them in the observers' guards and updates.
-  std::map<std::string, std::string> inst = instances(plant.system.text);
+  models::Diagnostics system_errors;  // the plant's own check reports them
+  const models::SystemSection section = models::read_system_section(plant, system_errors);
   std::map<std::string, LocationRef> refs;  // "P.l" → ref
-  static const std::regex dotted(R"(\b([A-Za-z_]\w*)\s*\.\s*([A-Za-z_]\w*)\b)");
   for (const Observer& o : observers.observers)
     for (const auto& e : o.automaton.edges)
       for (const std::string* text : {&e.guard.text, &e.assignment.text})
-        for (auto it = std::sregex_iterator(text->begin(), text->end(), dotted); it != std::sregex_iterator();
-             ++it) {
-          std::string p = (*it)[1], l = (*it)[2];
+        for (const models::MemberReference& m : models::member_references(*text)) {
+          const std::string& p = m.base;
+          const std::string& l = m.member;
           std::string key = p + "." + l;
           if (refs.count(key)) continue;
-          std::string tname = inst.count(p) ? inst[p] : p;
+          std::string tname = section.template_of(p);
           const models::Template* t = plant.find_template(tname);
           if (!t) {
             diagnostics.error(where, "the constraint atom '" + key + "' names no process or template '" + p +
@@ -72,8 +62,8 @@ CompositionReport compose_observers(models::Network& plant, ObserverSet observer
             continue;
           }
           int count = 0;
-          for (const auto& [proc, tm] : inst) count += tm == tname;
-          if (count > 1 || (count == 1 && !inst.count(p))) {
+          for (const auto& i : section.instantiations) count += i->template_name == tname;
+          if (count > 1 || (count == 1 && !section.instantiation(p))) {
             diagnostics.error(where, "the constraint atom '" + key + "': template " + tname +
                                          " has several instances; name the process of a template that is "
                                          "instantiated once");
@@ -149,39 +139,25 @@ CompositionReport compose_observers(models::Network& plant, ObserverSet observer
   for (Observer& o : observers.observers)
     for (auto& e : o.automaton.edges)
       for (models::Text* text : {&e.guard, &e.assignment})
-        for (const auto& [key, r] : refs) {
-          std::regex ref("\\b" + r.process + "\\s*\\.\\s*" + r.location + "\\b");
-          text->text = std::regex_replace(text->text, ref, r.variable);
-        }
+        for (const auto& [key, r] : refs)
+          text->text = models::with_member_replaced(text->text, r.process, r.location, r.variable);
 
   plant.declarations.text += decl;
   plant.declarations.modified = true;
-  std::string names;
+  std::vector<std::string> names;
   for (const Observer& o : observers.observers) {
     plant.templates.push_back(o.automaton);
-    names += ", " + o.template_name;
+    names.push_back(o.template_name);
   }
   // Append the observer processes to the system line.
-  std::string& sys = plant.system.text;
-  static const std::regex system_line(R"(\bsystem\b[^;]*;)");
-  std::smatch m;
-  std::string::const_iterator search = sys.cbegin();
-  std::ptrdiff_t last = -1;
-  std::size_t last_len = 0;
-  while (std::regex_search(search, sys.cend(), m, system_line)) {
-    last = (m[0].first - sys.cbegin());
-    last_len = static_cast<std::size_t>(m[0].length());
-    search = m[0].second;
-  }
-  if (last < 0) {
+  if (!section.system_line) {
     diagnostics.error(where, "the plant has no 'system' line to add the observer processes to");
     return report;
   }
-  if (sys.substr(static_cast<std::size_t>(last), last_len).find('<') != std::string::npos)
+  if (section.has_priorities())
     diagnostics.warning(
         where, "the plant's system line uses priorities; the observers join its last priority class");
-  sys.insert(static_cast<std::size_t>(last) + last_len - 1, names);
-  plant.system.modified = true;
+  models::add_processes(plant.system, section, names);
   return report;
 }
 

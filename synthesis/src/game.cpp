@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
-#include <regex>
 #include <set>
 
 #include "gotiga/golog/checker.hpp"
 #include "gotiga/golog/pta.hpp"
 #include "gotiga/importers/uppaal_xml.hpp"
+#include "gotiga/models/declaration_edit.hpp"
 #include "gotiga/models/label_edit.hpp"
 #include "gotiga/models/language/parser.hpp"
 #include "gotiga/models/stopwatch.hpp"
@@ -103,15 +103,9 @@ std::string base_name(const std::string& name) {
   return name.substr(0, name.find('['));
 }
 
-// The system declarations without comments, so that the regular expressions
-// below do not match inside them.
-std::string without_comments(const std::string& s) {
-  static const std::regex comments(R"(//[^\n]*|/\*[\s\S]*?\*/)");
-  return std::regex_replace(s, comments, " ");
-}
-
-// Splits a platform's system declarations into what comes before the
-// `system` line (instantiations, declarations) and the processes it lists.
+// Splits a platform's system declarations into what comes before and after
+// the `system` line (instantiations, declarations; verbatim) and the
+// processes it lists.
 struct SystemParts {
   std::string declarations;
   std::vector<std::string> processes;
@@ -120,24 +114,20 @@ struct SystemParts {
 SystemParts split_system(const models::Network& platform, const std::string& file,
                          models::Diagnostics& diagnostics) {
   SystemParts parts;
-  const std::string text = without_comments(platform.system.text);
-  static const std::regex system_line(R"(\bsystem\b([^;]*);)");
-  std::smatch m;
-  if (!std::regex_search(text, m, system_line)) {
+  models::Diagnostics ignored;  // the platform has been checked already
+  const models::SystemSection section = models::read_system_section(platform, ignored);
+  if (!section.system_line) {
     diagnostics.error(platform.system.origin.file.empty() ? models::SourceLocation{file, 0, 0, "/nta/system"}
                                                           : platform.system.origin,
                       "the platform has no 'system' line naming its processes");
     return parts;
   }
-  parts.declarations = models::trimmed(m.prefix().str() + "\n" + m.suffix().str());
-  const std::string list = m[1].str();
-  if (list.find('<') != std::string::npos)
+  parts.declarations = models::trimmed(models::without_system_line(platform.system, section));
+  if (section.has_priorities())
     diagnostics.error(platform.system.origin,
                       "the platform's system line uses process priorities ('<'), which timed games do not "
                       "support");
-  static const std::regex name(R"(\w+)");
-  for (auto it = std::sregex_iterator(list.begin(), list.end(), name); it != std::sregex_iterator(); ++it)
-    parts.processes.push_back(it->str());
+  parts.processes = section.processes();
   return parts;
 }
 
@@ -195,27 +185,6 @@ std::string unreadable_in_atom(const lang::Expr& e, const lang::CheckedSystem& p
   return "";
 }
 
-// A name an input declares at the top level, where.
-struct Declared {
-  std::string name;
-  models::SourceLocation where;
-};
-
-// The names a declarations text declares (variables and constants,
-// typedefs, functions; processes instantiated in system declarations).
-std::vector<Declared> declared_names(const models::Text& text, lang::DeclarationContext context,
-                                     lang::TypeNames& types) {
-  models::Diagnostics ignored;  // the input has been type-checked already
-  std::vector<Declared> out;
-  for (const auto& d : lang::parse_declarations(text, context, types, ignored)) {
-    for (const auto& v : d.variables) out.push_back({v.name, v.where});
-    if (d.typedef_) out.push_back({d.typedef_->name, d.typedef_->where});
-    if (d.function) out.push_back({d.function->name, d.function->where});
-    if (d.instantiation) out.push_back({d.instantiation->name, d.instantiation->where});
-  }
-  return out;
-}
-
 // Where `name` is declared, for messages.
 models::SourceLocation or_element(const models::SourceLocation& where, const std::string& file,
                                   const std::string& element) {
@@ -244,7 +213,7 @@ void refuse_reserved(const std::string& name, const std::string& what, const mod
 
 // Every name of a platform that begins with a reserved prefix: globals,
 // templates, their parameters and local declarations, locations.
-void check_reserved_names(const models::Network& platform, const std::vector<Declared>& globals,
+void check_reserved_names(const models::Network& platform, const std::vector<models::DeclaredName>& globals,
                           lang::TypeNames& types, const std::string& file, models::Diagnostics& diagnostics) {
   for (const auto& g : globals) refuse_reserved(g.name, "the name", g.where, diagnostics);
   for (const auto& t : platform.templates) {
@@ -254,7 +223,7 @@ void check_reserved_names(const models::Network& platform, const std::vector<Dec
       refuse_reserved(p.name, "the parameter", p.where, diagnostics);
     lang::TypeNames local_types = types;
     for (const auto& d :
-         declared_names(t.declarations, lang::DeclarationContext::template_local, local_types))
+         models::declared_names(t.declarations, lang::DeclarationContext::template_local, local_types))
       refuse_reserved(d.name, "the name", d.where, diagnostics);
     for (const auto& l : t.locations) {
       const models::SourceLocation at = or_element(l.origin, file, "/nta/template/location");
@@ -267,8 +236,7 @@ void check_reserved_names(const models::Network& platform, const std::vector<Dec
 
 // Renames a template (and the references to it in `system`) if its name is taken.
 void rename_template(models::Template& t, std::string& system, const std::string& new_name) {
-  const std::regex reference("\\b" + t.name.text + "\\b");
-  system = std::regex_replace(system, reference, new_name);
+  system = models::renamed(system, t.name.text, new_name);
   t.name.text = new_name;
   t.name.modified = true;
 }
@@ -305,9 +273,9 @@ void add_platform(models::Network& plant, std::vector<TemplateOrigin>& origins,
       // Global names must be distinct across the inputs (they share one
       // declaration scope); each clash is reported at this platform's declaration.
       lang::TypeNames types;
-      std::vector<Declared> declared =
-          declared_names(platform.declarations, lang::DeclarationContext::global, types);
-      for (const auto& d : declared_names(platform.system, lang::DeclarationContext::system, types))
+      std::vector<models::DeclaredName> declared =
+          models::declared_names(platform.declarations, lang::DeclarationContext::global, types);
+      for (const auto& d : models::declared_names(platform.system, lang::DeclarationContext::system, types))
         declared.push_back(d);
       check_reserved_names(platform, declared, types, file, local);
       std::set<std::string> own;  // (the platform alone has no duplicates)
@@ -444,10 +412,10 @@ models::Network Game::part(TemplateOrigin origin) const {
   models::Network n;
   n.format = g.network.format;
   n.declarations = g.network.declarations;
-  std::string list;
+  std::vector<std::string> list;
   auto add = [&](const models::Template& t) {
     n.templates.push_back(t);
-    list += (list.empty() ? "" : ", ") + t.name.text;
+    list.push_back(t.name.text);
   };
   if (origin == TemplateOrigin::observer) {
     for (const auto& o : g.observers.observers) add(o.automaton);
@@ -455,7 +423,7 @@ models::Network Game::part(TemplateOrigin origin) const {
     for (std::size_t i = 0; i < g.input_templates.size(); ++i)
       if (g.input_origins[i] == origin) add(g.input_templates[i]);
   }
-  n.system.text = list.empty() ? "" : "system " + list + ";\n";
+  n.system.text = list.empty() ? "" : models::system_line_text({list}) + "\n";
   return n;
 }
 
@@ -492,7 +460,8 @@ Game build_game(const Inputs& inputs, models::Diagnostics& diagnostics) {
       // Every name the program generates (fluents, objects, domains, ACT_*,
       // program_action, ...; docs/program-interface.md) is taken.
       lang::TypeNames types;
-      for (const auto& d : declared_names(pta.network.declarations, lang::DeclarationContext::global, types))
+      for (const auto& d :
+           models::declared_names(pta.network.declarations, lang::DeclarationContext::global, types))
         globals.emplace(d.name, "");
     }
     plant.declarations = pta.network.declarations;
@@ -515,9 +484,7 @@ Game build_game(const Inputs& inputs, models::Diagnostics& diagnostics) {
                  local);
   local.throw_if_errors();
 
-  std::string system_line = "system ";
-  for (std::size_t i = 0; i < processes.size(); ++i) system_line += (i ? ", " : "") + processes[i];
-  plant.system.text = system_declarations + system_line + ";\n";
+  plant.system.text = system_declarations + models::system_line_text({processes}) + "\n";
   plant.system.modified = true;
 
   // 3. The constraints, ground over the program's domains. Their

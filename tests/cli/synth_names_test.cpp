@@ -116,3 +116,20 @@ TEST(SynthNames, ATemplateNamedLikeAProgramGlobalIsRenamed) {
   EXPECT_NE(slurp(game).find(">RAt_2</name>"), std::string::npos);
   EXPECT_EQ(run_gotiga("check '" + game + "'").exit_code, 0);
 }
+
+// The rename goes through the system section's tokens: an instantiation's
+// template is renamed, a longer name and the comments stay as written.
+TEST(SynthNames, RenamingATemplateKeepsCommentsAndLongerNames) {
+  const std::string platform = arm_with(
+      "rat_instance.xml",
+      {{">Arm<", ">RAt<"},
+       {"system Arm;", "// RAt is the arm, RAt2 its process\nRAt2 = RAt(); /* not RAt_2 */\nsystem RAt2;"}});
+  const std::string game = write_temp("rat_instance_game.xml", "");
+  auto r = run_gotiga("synth --program '" + program + "' --platform '" + platform + "' -o '" + game + "'");
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+  const std::string xml = slurp(game);
+  EXPECT_NE(xml.find("// RAt is the arm, RAt2 its process\nRAt2 = RAt_2(); /* not RAt_2 */"),
+            std::string::npos)
+      << xml;
+  EXPECT_EQ(run_gotiga("check '" + game + "'").exit_code, 0);
+}

@@ -89,4 +89,31 @@ TEST(CliMtl, PlatformNamesAreChecked) {
   for (const auto& f : {platform, good, bad}) std::remove(f.c_str());
 }
 
+// A name in a comment of the platform is no global of it.
+TEST(CliMtl, NamesInCommentsAreNotGlobals) {
+  std::string platform = std::string(::testing::TempDir()) + "mtl_cli_commented.xml";
+  std::ofstream(platform) << R"(<?xml version="1.0" encoding="utf-8"?>
+<nta>
+  <declaration>bool Calibrated = false; // Docked: set by the base (not modelled)
+/* bool Charging; */</declaration>
+  <template>
+    <name>Arm</name>
+    <location id="id0"><name>uncalibrated</name></location>
+    <init ref="id0"/>
+  </template>
+  <system>system Arm;</system>
+</nta>
+)";
+  std::string f = std::string(::testing::TempDir()) + "mtl_cli_commented.mtl";
+  std::ofstream(f) << "G (Docked -> !Calibrated)\nG (Charging -> Calibrated)\n";
+  auto r = run_gotiga("mtl '" + f + "' --platform '" + platform + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(
+      r.err.find(":1:4: error: 'Docked' is neither a fluent of the program nor a global of the platform"),
+      std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find(":2:4: error: 'Charging' is neither"), std::string::npos) << r.err;
+  for (const auto& file : {platform, f}) std::remove(file.c_str());
+}
+
 }  // namespace

@@ -166,6 +166,51 @@ TEST(Composition, ObserverNamesAreReserved) {
             std::string::npos);
 }
 
+// Comments of the plant are not model text: a reserved name, a system line
+// or an instantiation inside one changes nothing.
+TEST(Composition, CommentsOfThePlantAreNotRead) {
+  models::Network n = plant();
+  n.declarations.text += "// obs_count is the observers' (a reserved name in a comment only)\n";
+  n.system.text = "/* Arm = Lamp(); */\nsystem Arm, // the robot\n  Lamp, Program;\n// system Spare;\n";
+  models::Diagnostics d;
+  CompositionReport r = compose_observers(n, observers({"G ({Arm.calibrating} -> Calibrating)"}), d);
+  ASSERT_FALSE(d.has_errors()) << d.all().front().format();
+  ASSERT_EQ(r.location_trackers, std::vector<std::string>{"obs_at_Arm_calibrating"});
+  EXPECT_EQ(n.system.text,
+            "/* Arm = Lamp(); */\nsystem Arm, // the robot\n  Lamp, Program, Obs_k1;\n// system Spare;\n");
+  models::Diagnostics check;
+  models::language::check_network(n, check);
+  for (const auto& diag : check.all()) ADD_FAILURE() << diag.format();
+}
+
+TEST(Composition, ObserversJoinTheLastPriorityClass) {
+  models::Network n = plant();
+  n.system.text = "system Arm < Lamp, Program;";
+  models::Diagnostics d;
+  compose_observers(n, observers({"G p"}), d);
+  ASSERT_FALSE(d.has_errors());
+  EXPECT_EQ(n.system.text, "system Arm < Lamp, Program, Obs_k1;");
+  ASSERT_EQ(d.all().size(), 1u);
+  EXPECT_NE(d.all().front().message.find("the observers join its last priority class"), std::string::npos);
+}
+
+TEST(Composition, LocationAtomsThroughInstantiations) {
+  models::Network n = plant();
+  n.system.text = "Robot = Arm(); system Robot, Lamp, Program;";
+  models::Diagnostics d;
+  CompositionReport r = compose_observers(n, observers({"G ({Robot.calibrating} -> Calibrating)"}), d);
+  ASSERT_FALSE(d.has_errors()) << d.all().front().format();
+  EXPECT_EQ(r.location_trackers, std::vector<std::string>{"obs_at_Robot_calibrating"});
+  EXPECT_EQ(n.system.text, "Robot = Arm(); system Robot, Lamp, Program, Obs_k1;");
+  // A template with two instances has no one location to track.
+  models::Network twice = plant();
+  twice.system.text = "R1 = Arm(); R2 = Arm(); system R1, R2, Lamp, Program;";
+  models::Diagnostics refused;
+  compose_observers(twice, observers({"G ({R1.calibrating} -> Calibrating)"}), refused);
+  ASSERT_TRUE(refused.has_errors());
+  EXPECT_NE(refused.all().front().message.find("template Arm has several instances"), std::string::npos);
+}
+
 TEST(Composition, AtomsNamedLikeObserverStateReadThePlant) {
   // A plant global called like an observer's state bit must not be shadowed by it.
   Observer o = observer_of(ground_constraint("G (s1 -> O[0,2] x2)"));

@@ -440,6 +440,7 @@ class Parser {
     if (context == DeclarationContext::system && t.is("system")) {
       auto s = std::make_shared<SystemLineSyntax>();
       s->where = here();
+      s->begin = peek().offset;
       next();
       s->levels.emplace_back();
       for (;;) {
@@ -455,6 +456,7 @@ class Parser {
         break;
       }
       expect(";", "',', '<' or ';' in the system line");
+      s->end = previous_end();
       Declaration d;
       d.kind = Declaration::Kind::system_line;
       d.system_line = s;
@@ -465,6 +467,7 @@ class Parser {
         (peek(1).is("=") || peek(1).is(":=") || peek(1).is("("))) {
       auto inst = std::make_shared<InstantiationSyntax>();
       inst->where = here();
+      inst->begin = peek().offset;
       inst->name = identifier("a process name");
       if (accept("(")) {
         if (!at(")")) inst->parameters = parameter_list(TokenKind::punctuator);
@@ -480,6 +483,7 @@ class Parser {
       }
       expect(")", "',' or ')' after the arguments");
       expect(";", "';' after the instantiation");
+      inst->end = previous_end();
       Declaration d;
       d.kind = Declaration::Kind::instantiation;
       d.instantiation = inst;

@@ -270,6 +270,8 @@ struct InstantiationSyntax {
   std::string template_name;
   std::vector<ExprShared> arguments;
   SourceLocation where;
+  std::size_t begin = 0;  // byte range in the source text, the ';' included
+  std::size_t end = 0;
 };
 
 struct SystemName {
@@ -280,6 +282,8 @@ struct SystemName {
 struct SystemLineSyntax {
   std::vector<std::vector<SystemName>> levels;
   SourceLocation where;
+  std::size_t begin = 0;  // byte range in the source text, from `system` to the ';' included
+  std::size_t end = 0;
 };
 
 // `progress { ... }`, `gantt { ... }`, `before_update { }`, ... kept verbatim.
