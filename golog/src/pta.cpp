@@ -2,6 +2,7 @@
 
 #include <functional>
 
+#include "gotiga/models/declaration_edit.hpp"
 #include "gotiga/models/label_edit.hpp"
 
 namespace gotiga::golog {
@@ -148,7 +149,7 @@ models::Network build_pta(const CheckedProgram& program, const Unfolding& u, con
       models::conjoin_guard(e.guard, bounds_of(t, from, "<"));
   }
   net.templates.push_back(std::move(tpl));
-  net.system.text = "system Program;\n";
+  net.system.text = models::system_line_text({{"Program"}}) + "\n";
   models::Query q;
   q.formula.text = "E<> program_final";
   q.comment.text = "The program can finish.";

@@ -5,6 +5,8 @@
 
 #include "gotiga/models/declaration_edit.hpp"
 #include "gotiga/models/label_edit.hpp"
+#include "gotiga/models/language/expression_builder.hpp"
+#include "gotiga/models/language/printer.hpp"
 #include "gotiga/models/text.hpp"
 
 namespace gotiga::mtl2ta {
@@ -81,7 +83,11 @@ CompositionReport compose_observers(models::Network& plant, ObserverSet observer
     report.location_trackers.push_back(r.variable);
   }
 
-  // Instrument the plant's edges.
+  // Instrument the plant's edges: a plant step waits for the observers' turn and hands it to them.
+  namespace lang = models::language;
+  const std::string turn_is_the_plants =
+      lang::print(*lang::comparison(lang::Operator::equal, lang::identifier(turn), lang::integer(0)));
+  const std::string hand_over = lang::print(*lang::assignment(lang::identifier(turn), lang::integer(1)));
   for (std::size_t ti = 0; ti < plant.templates.size(); ++ti) {
     if (!is_plant[ti]) continue;
     models::Template& t = plant.templates[ti];
@@ -96,18 +102,19 @@ CompositionReport compose_observers(models::Network& plant, ObserverSet observer
     for (models::Edge& e : t.edges) {
       if (finishes.count(e.source)) continue;  // the second half of an observed step
       ++report.edges_instrumented;
-      models::conjoin_guard(e.guard, turn + " == 0");
+      models::conjoin_guard(e.guard, turn_is_the_plants);
       const auto finished = finishes.find(e.target);
       const std::string& target = finished == finishes.end() ? e.target : finished->second;
       for (const LocationRef* r : tracked) {
         const models::Location* l = t.find_location_by_name(r->location);
-        models::append_update(e.assignment, r->variable + " = " + (target == l->id ? "true" : "false"));
+        models::append_update(e.assignment, lang::print(*lang::assignment(lang::identifier(r->variable),
+                                                                          lang::boolean(target == l->id))));
       }
       std::string sync = models::trimmed(e.synchronisation.text);
       if (sync.empty()) {
         e.synchronisation.text = step + "!";
         e.synchronisation.modified = true;
-        models::append_update(e.assignment, turn + " = 1");
+        models::append_update(e.assignment, hand_over);
       } else if (sync.back() == '!') {
         models::Location mid;
         mid.id = prefix + "split_" + t.name.text + "_" + std::to_string(++split);
@@ -128,7 +135,7 @@ CompositionReport compose_observers(models::Network& plant, ObserverSet observer
         added.push_back(second);
         report.split_locations.push_back({ti, mid.id, target});
         e.target = mid.id;
-        models::append_update(e.assignment, turn + " = 1");
+        models::append_update(e.assignment, hand_over);
         ++report.edges_split;
       }
     }

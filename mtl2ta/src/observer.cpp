@@ -14,6 +14,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "gotiga/models/declaration_edit.hpp"
 #include "gotiga/models/language/parser.hpp"
 #include "gotiga/models/limits.hpp"
 #include "gotiga/models/text.hpp"
@@ -891,7 +892,7 @@ models::Network ObserverSet::network() const {
     n.templates.push_back(o.automaton);
     names.push_back(o.template_name);
   }
-  if (!names.empty()) n.system.text = "system " + models::join(names, ", ") + ";\n";
+  if (!names.empty()) n.system.text = models::system_line_text({names}) + "\n";
   return n;
 }
 
