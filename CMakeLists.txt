@@ -31,6 +31,7 @@ add_subdirectory(golog)
 add_subdirectory(mtl2ta)
 add_subdirectory(solver)
 add_subdirectory(synthesis)
+add_subdirectory(report)
 add_subdirectory(cli)
 
 if(GOTIGA_BUILD_TESTS)

@@ -26,6 +26,6 @@ gotiga_test_suite(importers LIBS gotiga::importers gotiga::exporters gotiga::mod
 gotiga_test_suite(exporters LIBS gotiga::exporters gotiga::importers gotiga::models PkgConfig::LIBXML2)
 gotiga_test_suite(golog LIBS gotiga::golog gotiga::importers gotiga::exporters gotiga::models)
 gotiga_test_suite(mtl2ta LIBS gotiga::mtl2ta gotiga::synthesis gotiga::golog gotiga::solver gotiga::models)
-gotiga_test_suite(solver LIBS gotiga::solver gotiga::importers gotiga::exporters gotiga::models PkgConfig::LIBXML2)
+gotiga_test_suite(solver LIBS gotiga::solver gotiga::report gotiga::importers gotiga::exporters gotiga::models PkgConfig::LIBXML2)
 gotiga_test_suite(synthesis LIBS gotiga::synthesis gotiga::solver gotiga::mtl2ta gotiga::models)
 gotiga_test_suite(cli LIBS gotiga::cli gotiga::solver gotiga::mtl2ta gotiga::models)

@@ -19,6 +19,7 @@
 #include "gotiga/cli/model_input.hpp"
 #include "gotiga/exporters/uppaal_xml.hpp"
 #include "gotiga/models/text.hpp"
+#include "gotiga/report/strategy.hpp"
 #include "gotiga/solver/checker/model_checker.hpp"
 #include "gotiga/solver/game/controller.hpp"
 #include "gotiga/solver/game/solve_query.hpp"
@@ -96,9 +97,9 @@ Answer solve_control(const lang::CheckedSystem& system, const lang::CheckedQuery
   answer.states = result.states;
   if (!strategy_format.empty() || controller.recheck) {
     game::Strategy strategy = game::extract_strategy(graph, result);
-    if (strategy_format == "text") answer.strategy_text = game::strategy_text(graph, strategy);
-    if (strategy_format == "dot") answer.strategy_text = game::strategy_dot(graph, strategy);
-    if (!strategy_format.empty()) answer.strategy_json = game::strategy_json(graph, strategy);
+    if (strategy_format == "text") answer.strategy_text = report::strategy_text(graph, strategy);
+    if (strategy_format == "dot") answer.strategy_text = report::strategy_dot(graph, strategy);
+    if (!strategy_format.empty()) answer.strategy_json = report::strategy_json(graph, strategy);
     if (controller.recheck) {
       ControllerReport report =
           report_controller(graph, result, strategy, solved.objective, controller, options.solver.max_states);

@@ -25,6 +25,8 @@
 #include "gotiga/models/file_io.hpp"
 #include "gotiga/models/stopwatch.hpp"
 #include "gotiga/models/text.hpp"
+#include "gotiga/report/strategy.hpp"
+#include "gotiga/report/synthesis_strategy.hpp"
 #include "gotiga/solver/game/solve_query.hpp"
 #include "gotiga/solver/game/strategy.hpp"
 #include "gotiga/synthesis/recheck.hpp"
@@ -35,7 +37,7 @@ namespace {
 
 namespace lang = models::language;
 namespace game = solver::game;
-using synthesis::ReadableStrategy;
+using report::ReadableStrategy;
 using synthesis::TemplateOrigin;
 
 long peak_memory_kib() {
@@ -153,14 +155,14 @@ int run_synth(const po::variables_map& vm) {
         written.push_back(controller.file);
     }
     if (strategy_format == "text") {
-      const ReadableStrategy readable = synthesis::readable_strategy(*graph, g, *strategy);
+      const ReadableStrategy readable = report::readable_strategy(*graph, g, *strategy);
       strategy_output = readable.text;
       omitted = readable.omitted;
     }
     if (strategy_format == "json")
       strategy_output =
-          game::strategy_json(*graph, synthesis::plant_states_only(*graph, g, *strategy, omitted));
-    if (strategy_format == "dot") strategy_output = synthesis::strategy_dot(*graph, g, *strategy);
+          report::strategy_json(*graph, synthesis::plant_states_only(*graph, g, *strategy, omitted));
+    if (strategy_format == "dot") strategy_output = report::strategy_dot(*graph, g, *strategy);
     if (want_dot) {
       const std::filesystem::path dir = vm["dot"].as<std::string>();
       std::error_code ec;
@@ -179,7 +181,7 @@ int run_synth(const po::variables_map& vm) {
       if (!g.observers().observers.empty())
         write_dot((dir / "observers.dot").string(), exporters::to_dot(g.part(TemplateOrigin::observer)), png,
                   written);
-      write_dot((dir / "strategy.dot").string(), synthesis::strategy_dot(*graph, g, *strategy), png, written);
+      write_dot((dir / "strategy.dot").string(), report::strategy_dot(*graph, g, *strategy), png, written);
     }
   }
   const double total_seconds = models::seconds_since(total_start);

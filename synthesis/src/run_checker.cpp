@@ -210,42 +210,8 @@ CounterPlayCheck RunChecker::check_counter_play(solver::ZoneGraph& graph, const 
   return result;
 }
 
-std::string RunChecker::word_text(const mtl2ta::TimedWord& word) {
-  std::string s;
-  for (std::size_t k = 0; k < word.size(); ++k) {
-    s += "  " + std::to_string(k) + ". t=" + word[k].time.to_string();
-    if (!word[k].action.empty()) s += " " + word[k].action;
-    s += " {";
-    bool first = true;
-    for (const auto& a : word[k].true_atoms) {
-      s += (first ? "" : ", ") + a;
-      first = false;
-    }
-    s += "}\n";
-  }
-  return s;
-}
-
-std::string RunChecker::plant_steps_text(solver::ZoneGraph& graph, const game::PlayedRun& run) const {
-  std::string s = "  start " + graph.describe_discrete(run.initial) + "\n";
-  std::size_t n = 0;
-  for (const auto& step : run.steps) {
-    if (is_observer_step(graph, step)) continue;
-    // The plant's edges only: the observers' receiving edges are bookkeeping.
-    solver::Transition t = graph.transitions(step.source)[step.transition];
-    std::erase_if(t.edges, [&](const solver::EdgeInstance& e) {
-      return observer_process_[static_cast<std::size_t>(e.process)];
-    });
-    s += "  " + std::to_string(++n) + ". t=" + step.time.to_string() + " " +
-         (step.by_controller ? "controller"
-          : step.preempted   ? "environment (at the controller's instant)"
-                             : "environment") +
-         ": " + game::transition_text(graph, t) + "  [" + game::describe_valuation(graph, step.valuation) +
-         "]\n";
-  }
-  s += "  end at t=" + run.end_time.to_string() + ": " + game::run_outcome_name(run.outcome) + ": " +
-       run.message + "\n";
-  return s;
+bool RunChecker::is_observer_process(std::int32_t process) const {
+  return observer_process_[static_cast<std::size_t>(process)];
 }
 
 }  // namespace gotiga::synthesis

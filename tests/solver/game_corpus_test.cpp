@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "game_support.hpp"
+#include "gotiga/report/strategy.hpp"
 
 using namespace gotiga;
 using namespace gotiga::testing;
@@ -60,7 +61,7 @@ TEST(GameStrategy, Concur05ReachabilityStrategyMatchesTheManual) {
   auto g = solve_game(*m, 0);
   ASSERT_TRUE(g.result.winning);
   auto strategy = solver::game::extract_strategy(*g.graph, g.result);
-  const std::string text = solver::game::strategy_text(*g.graph, strategy);
+  const std::string text = report::strategy_text(*g.graph, strategy);
   EXPECT_NE(
       text.find("State: ( Main.L0 )\nWhile you are in (Main.x < 1), wait.\nWhen you are in (Main.x == 1),\n"
                 "  take transition Main.L0->Main.L1 { x<=1, tau, 1 }"),
@@ -80,7 +81,7 @@ TEST(GameStrategy, LostGameGivesTheEnvironmentsCounterStrategy) {
   ASSERT_FALSE(g.result.winning);
   auto strategy = solver::game::extract_strategy(*g.graph, g.result);
   EXPECT_EQ(strategy.player, solver::game::Strategy::Player::environment);
-  const std::string text = solver::game::strategy_text(*g.graph, strategy);
+  const std::string text = report::strategy_text(*g.graph, strategy);
   EXPECT_NE(text.find("Counter-strategy of the environment"), std::string::npos) << text;
   EXPECT_NE(text.find("take transition Main.L0->Main.L2 { x<1, tau, x=0 }"), std::string::npos) << text;
 }
@@ -90,7 +91,7 @@ TEST(GameStrategy, DotStrategyDrawsStatesAndMoves) {
   ASSERT_FALSE(m->diagnostics.has_errors());
   auto g = solve_game(*m, 0);
   auto strategy = solver::game::extract_strategy(*g.graph, g.result);
-  const std::string dot = solver::game::strategy_dot(*g.graph, strategy);
+  const std::string dot = report::strategy_dot(*g.graph, strategy);
   EXPECT_EQ(dot.rfind("digraph strategy {", 0), 0u) << dot;
   EXPECT_NE(dot.find("wait while (Main.x < 1)"), std::string::npos) << dot;
   EXPECT_NE(dot.find("(Main.x == 1)\\nMain.L0->Main.L1 { x<=1, tau, 1 }"), std::string::npos) << dot;

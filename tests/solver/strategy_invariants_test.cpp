@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "game_support.hpp"
+#include "gotiga/report/strategy.hpp"
 
 using namespace gotiga;
 using namespace gotiga::testing;
@@ -79,7 +80,7 @@ TEST(StrategyInvariants, ExtrapolatedRuleIsCutToTheInvariant) {
   EXPECT_GT(outside, 0u) << "the model no longer reaches past its invariant: the test checks nothing";
   SolvedGame g = solve_game(*m, 0);
   ASSERT_TRUE(g.result.winning);
-  const std::string text = game::strategy_text(*g.graph, game::extract_strategy(*g.graph, g.result));
+  const std::string text = report::strategy_text(*g.graph, game::extract_strategy(*g.graph, g.result));
   EXPECT_NE(text.find("When you are in (2 <= x && x <= 3),"), std::string::npos) << text;
 }
 

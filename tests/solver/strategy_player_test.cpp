@@ -9,6 +9,7 @@
 #include <random>
 
 #include "game_support.hpp"
+#include "gotiga/report/run.hpp"
 #include "random_game_support.hpp"
 
 using namespace gotiga;
@@ -47,7 +48,7 @@ Played play_query(const LoadedModel& m, std::size_t k, std::size_t runs, std::ui
       p.fractional += s.time.den != 1;
     }
     if (run.failed()) {
-      if (p.failures == 0) p.first_failure = game::describe_run(*g.graph, run);
+      if (p.failures == 0) p.first_failure = report::describe_run(*g.graph, run);
       ++p.failures;
     }
   }
@@ -135,7 +136,7 @@ void expect_one_step_to_the_goal(const LoadedModel& m, std::uint64_t seed, int r
   std::mt19937_64 random(seed);
   for (int r = 0; r < runs; ++r) {
     const auto run = player.play(random);
-    ASSERT_EQ(run.outcome, game::RunOutcome::goal_reached) << game::describe_run(*g.graph, run);
+    ASSERT_EQ(run.outcome, game::RunOutcome::goal_reached) << report::describe_run(*g.graph, run);
     ASSERT_EQ(run.steps.size(), 1u);
     EXPECT_EQ(run.steps[0].time.to_string(), time);
     EXPECT_EQ(run.steps[0].by_controller, by_controller);
@@ -249,7 +250,7 @@ TEST(StrategyPlayer, SameSeedSameRuns) {
   auto runs = [&](std::uint64_t seed) {
     std::mt19937_64 random(seed);
     std::string s;
-    for (int r = 0; r < 10; ++r) s += game::describe_run(*g.graph, player.play(random));
+    for (int r = 0; r < 10; ++r) s += report::describe_run(*g.graph, player.play(random));
     return s;
   };
   EXPECT_EQ(runs(9), runs(9));

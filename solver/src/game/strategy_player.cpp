@@ -290,22 +290,4 @@ std::string describe_valuation(const ZoneGraph& graph, const ClockValuation& val
   return s.empty() ? "no clocks" : s;
 }
 
-std::string describe_run(ZoneGraph& graph, const PlayedRun& run) {
-  std::string s = "start " + graph.describe_discrete(run.initial) + " " +
-                  describe_valuation(graph, run.initial_valuation) + "\n";
-  for (std::size_t k = 0; k < run.steps.size(); ++k) {
-    const PlayedStep& step = run.steps[k];
-    const Transition& t = graph.transitions(step.source)[step.transition];
-    s += std::to_string(k + 1) + ". t=" + step.time.to_string() + " (after " + step.delay.to_string() + ") " +
-         (step.by_controller ? "controller"
-          : step.preempted   ? "environment (preempting)"
-                             : "environment") +
-         ": " + transition_text(graph, t) + "\n   -> " + graph.describe_discrete(step.target) + " " +
-         describe_valuation(graph, step.valuation) + "\n";
-  }
-  s += "end at t=" + run.end_time.to_string() + ": " + run_outcome_name(run.outcome) + ": " + run.message +
-       "\n";
-  return s;
-}
-
 }  // namespace gotiga::solver::game

@@ -76,12 +76,9 @@ class RunChecker {
   CounterPlayCheck check_counter_play(solver::ZoneGraph& graph, const solver::game::PlayedRun& run,
                                       bool violated);
 
-  // One line per position: "3. t=7/2 s_goto(m1,m2) {RAt(m2), Calibrated}".
-  [[nodiscard]] static std::string word_text(const mtl2ta::TimedWord& word);
-  // The plant steps of the run (observer bookkeeping left out), readable.
-  [[nodiscard]] std::string plant_steps_text(solver::ZoneGraph& graph,
-                                             const solver::game::PlayedRun& run) const;
+  // A step of the observers' zero-time bookkeeping alone (no plant edge).
   [[nodiscard]] bool is_observer_step(solver::ZoneGraph& graph, const solver::game::PlayedStep& step) const;
+  [[nodiscard]] bool is_observer_process(std::int32_t process) const;
 
  private:
   struct AtomPredicate {

@@ -1,32 +1,18 @@
 #pragma once
-// The strategy of a synthesis game in the user's terms: per plant state the
-// program configuration (its location and what holds), the platform's
-// locations and booleans, then "wait while ..." and "do s_goto(m1,m2) when
-// ...", with moves named by their program action or platform edge. The
-// observers' zero-time bookkeeping states and the states where a constraint
-// is already violated (lost whatever happens next) are left out.
+// The part of a synthesis game's strategy a user reads: the plant states.
+// The observers' zero-time bookkeeping states and the states where a
+// constraint is already violated (lost whatever happens next) are left out
+// (report/synthesis_strategy.hpp prints what is left in the user's terms).
 
-#include <string>
+#include <cstddef>
 
 #include "gotiga/solver/game/strategy.hpp"
 #include "gotiga/synthesis/game.hpp"
 
 namespace gotiga::synthesis {
 
-struct ReadableStrategy {
-  std::string text;
-  std::size_t states = 0;   // plant states shown
-  std::size_t omitted = 0;  // bookkeeping and already-lost states left out
-};
-
-ReadableStrategy readable_strategy(solver::ZoneGraph& graph, const Game& game,
-                                   const solver::game::Strategy& strategy);
-
-// Graphviz: one box per plant state (with where to wait), one arrow per move
-// to the next plant state (after the observers' zero-time steps).
-std::string strategy_dot(solver::ZoneGraph& graph, const Game& game, const solver::game::Strategy& strategy);
-
-// The strategy without those states, within the invariants (for JSON).
+// The strategy without those states, within the invariants; `omitted`
+// counts the states left out.
 solver::game::Strategy plant_states_only(solver::ZoneGraph& graph, const Game& game,
                                          const solver::game::Strategy& strategy, std::size_t& omitted);
 

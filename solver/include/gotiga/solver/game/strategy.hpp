@@ -35,20 +35,12 @@ struct Strategy {
 Strategy extract_strategy(ZoneGraph& graph, const GameResult& result);
 
 // The strategy as it is printed: every rule's zone intersected with its
-// state's invariant, rules (and states) left empty by that dropped. The zones
+// state's invariant, rules (and states) left empty by that dropped (what the
+// printers of report/strategy.hpp print). The zones
 // a strategy is read from are the forward-explored ones, extrapolated, so they
 // and the rules inside them may reach past an invariant (a location with
 // c0 <= 3 waited "while 3 < c0"); no run ever gets there.
 Strategy within_invariants(ZoneGraph& graph, const Strategy& strategy);
-
-// The printers below print within_invariants(graph, strategy).
-// "State: ( Main.L0 )\nWhile you are in (Main.x<1), wait.\nWhen you are in (Main.x==1),\n  take
-// transition Main.L0->Main.L1 { x <= 1, tau, 1 }\n" as verifytga prints it.
-std::string strategy_text(ZoneGraph& graph, const Strategy& strategy);
-std::string strategy_json(ZoneGraph& graph, const Strategy& strategy);
-// Graphviz: one node per discrete state (labelled with where to wait), one
-// edge per rule "take transition" (labelled with its zone and transition).
-std::string strategy_dot(ZoneGraph& graph, const Strategy& strategy);
 
 // "Main.L0->Main.L1 { x <= 1, tau, 1 }" (several edges joined by ", " for a synchronisation).
 std::string transition_text(const ZoneGraph& graph, const Transition& transition);

@@ -106,8 +106,6 @@ struct PlayOptions {
   double delay_to_end = 0.25;
 };
 
-// The run, one line per step: delay, transition, mover, resulting state and clocks.
-[[nodiscard]] std::string describe_run(ZoneGraph& graph, const PlayedRun& run);
 // "x=3/2 y=0".
 [[nodiscard]] std::string describe_valuation(const ZoneGraph& graph, const ClockValuation& valuation);
 
@@ -122,7 +120,6 @@ class StrategyPlayer {
 
   // One run from the initial state.
   PlayedRun play(std::mt19937_64& random, const PlayOptions& options = {});
-
 
  private:
   struct StateCache;

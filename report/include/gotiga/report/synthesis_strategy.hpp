@@ -1,0 +1,29 @@
+#pragma once
+// The strategy of a synthesis game in the user's terms: per plant state the
+// program configuration (its location and what holds), the platform's
+// locations and booleans, then "wait while ..." and "do s_goto(m1,m2) when
+// ...", with moves named by their program action or platform edge. Only the
+// plant states are shown (synthesis::plant_states_only).
+
+#include <string>
+
+#include "gotiga/solver/game/strategy.hpp"
+#include "gotiga/synthesis/game.hpp"
+
+namespace gotiga::report {
+
+struct ReadableStrategy {
+  std::string text;
+  std::size_t states = 0;   // plant states shown
+  std::size_t omitted = 0;  // bookkeeping and already-lost states left out
+};
+
+ReadableStrategy readable_strategy(solver::ZoneGraph& graph, const synthesis::Game& game,
+                                   const solver::game::Strategy& strategy);
+
+// Graphviz: one box per plant state (with where to wait), one arrow per move
+// to the next plant state (after the observers' zero-time steps).
+std::string strategy_dot(solver::ZoneGraph& graph, const synthesis::Game& game,
+                         const solver::game::Strategy& strategy);
+
+}  // namespace gotiga::report

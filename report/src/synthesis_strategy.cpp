@@ -1,0 +1,194 @@
+#include "gotiga/report/synthesis_strategy.hpp"
+
+#include <map>
+#include <set>
+
+#include "gotiga/models/text.hpp"
+#include "gotiga/synthesis/strategy.hpp"
+
+namespace gotiga::report {
+
+namespace lang = models::language;
+namespace game = solver::game;
+using synthesis::Game;
+using synthesis::TemplateOrigin;
+
+namespace {
+
+// "{RAt(m1), At(o1,m2)} <remainder>" -> "{RAt(m1), At(o1,m2)}".
+std::string fluents_of(const std::string& configuration) {
+  if (configuration.empty() || configuration[0] != '{') return "";
+  const auto close = configuration.find('}');
+  return close == std::string::npos ? "" : configuration.substr(0, close + 1);
+}
+
+// What a process's edge does, in the user's words: its comment (the PTA puts
+// the program step there, "s_goto(m1,m2)"; platform authors usually name the
+// action there too), else source->target.
+std::string move_name(const lang::CheckedSystem& system, const solver::EdgeInstance& e) {
+  const lang::Process& p = system.processes[static_cast<std::size_t>(e.process)];
+  const lang::CheckedEdge& edge = p.edges[e.edge];
+  std::string comment = edge.document ? edge.document->comments.text : "";
+  while (!comment.empty() && (comment.back() == '\n' || comment.back() == ' ')) comment.pop_back();
+  const std::string route = p.locations[static_cast<std::size_t>(edge.source)].name + "->" +
+                            p.locations[static_cast<std::size_t>(edge.target)].name;
+  if (!comment.empty() && comment.find('\n') == std::string::npos) return p.name + ": " + comment;
+  return p.name + ": " + route;
+}
+
+bool is_observer(const Game& g, const lang::Process& p) {
+  return p.template_index >= 0 &&
+         g.template_origins()[static_cast<std::size_t>(p.template_index)] == TemplateOrigin::observer;
+}
+
+std::string state_line(solver::ZoneGraph& graph, const Game& g, solver::DiscreteId d) {
+  const lang::CheckedSystem& system = g.system();
+  const auto locations = graph.store().locations(d);
+  const auto values = graph.store().variables(d);
+  std::string line;
+  for (std::size_t i = 0; i < system.processes.size(); ++i) {
+    const lang::Process& p = system.processes[i];
+    if (is_observer(g, p)) continue;
+    const lang::CheckedLocation& l = p.locations[static_cast<std::size_t>(locations[i])];
+    std::string part = p.name + " " + l.name;
+    if (p.template_index >= 0 &&
+        g.template_origins()[static_cast<std::size_t>(p.template_index)] == TemplateOrigin::program &&
+        l.document) {
+      const std::string fluents = fluents_of(l.document->comment);
+      if (!fluents.empty()) part += " " + fluents;
+      if (l.document->comment.find("(final)") != std::string::npos) part += " (final)";
+    }
+    line += (line.empty() ? "" : " | ") + part;
+  }
+  const std::set<std::string> shown(g.platform_globals().begin(), g.platform_globals().end());
+  std::string vars;
+  for (std::size_t v = 0; v < system.variables.size(); ++v) {
+    const lang::Variable& var = system.variables[v];
+    if (var.process >= 0 || !shown.count(var.name.substr(0, var.name.find('[')))) continue;
+    vars += (vars.empty() ? "" : ", ") + var.name + "=" +
+            (var.is_bool ? (values[v] ? "true" : "false") : std::to_string(values[v]));
+  }
+  if (!vars.empty()) line += " | " + vars;
+  std::string obs;
+  for (std::size_t i = 0; i < system.processes.size(); ++i) {
+    const lang::Process& p = system.processes[i];
+    if (!is_observer(g, p)) continue;
+    const std::string& l = p.locations[static_cast<std::size_t>(locations[i])].name;
+    if (l != "idle") obs += (obs.empty() ? "" : ", ") + p.name + " " + l;
+  }
+  if (!obs.empty()) line += " | " + obs;
+  return line;
+}
+
+}  // namespace
+
+ReadableStrategy readable_strategy(solver::ZoneGraph& graph, const Game& g, const game::Strategy& strategy) {
+  ReadableStrategy r;
+  const game::Strategy shown = synthesis::plant_states_only(graph, g, strategy, r.omitted);
+  const bool controller = strategy.player == game::Strategy::Player::controller;
+  for (const auto& s : shown.states) {
+    ++r.states;
+    r.text += "State " + std::to_string(r.states) + ": " + state_line(graph, g, s.discrete) + "\n";
+    const auto& transitions = graph.transitions(s.discrete);
+    for (const auto& rule : s.rules) {
+      const std::string zone = game::federation_text(graph, rule.zone);
+      if (!rule.transition) {
+        r.text += "  wait      while " + zone + "\n";
+        continue;
+      }
+      const solver::Transition& t = transitions[*rule.transition];
+      std::string moves;
+      for (const auto& e : t.edges) {
+        const auto& p = g.system().processes[static_cast<std::size_t>(e.process)];
+        if (is_observer(g, p)) continue;
+        moves += (moves.empty() ? "" : " + ") + move_name(g.system(), e);
+      }
+      const char* verb = controller && !t.controllable ? "  (forced) "
+                         : controller                  ? "  do        "
+                                                       : "  env does  ";
+      r.text += verb + moves + "  when " + zone + "\n";
+    }
+  }
+  if (r.states == 0)
+    r.text = controller ? "(no decision is needed)\n" : "(the initial state is already lost)\n";
+  return r;
+}
+
+namespace {
+
+// " | " separated state line -> one part per line.
+std::string dot_lines(const std::string& line) {
+  std::string out;
+  std::size_t start = 0;
+  while (true) {
+    const auto bar = line.find(" | ", start);
+    out += line.substr(start, bar == std::string::npos ? std::string::npos : bar - start);
+    if (bar == std::string::npos) break;
+    out += "\n";
+    start = bar + 3;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string strategy_dot(solver::ZoneGraph& graph, const Game& g, const game::Strategy& strategy) {
+  std::size_t omitted = 0;
+  const game::Strategy shown = synthesis::plant_states_only(graph, g, strategy, omitted);
+  std::map<solver::DiscreteId, const game::StateStrategy*> all, plant;
+  for (const auto& s : strategy.states) all[s.discrete] = &s;
+  for (const auto& s : shown.states) plant[s.discrete] = &s;
+  // The observers step in zero time after each plant step: follow their
+  // (deterministic) moves to the next plant state.
+  auto next_plant_state = [&](solver::DiscreteId d) {
+    for (int guard = 0; guard < 256 && !plant.count(d); ++guard) {
+      auto it = all.find(d);
+      if (it == all.end()) break;
+      const game::StrategyRule* move = nullptr;
+      for (const auto& r : it->second->rules)
+        if (r.transition) move = &r;
+      if (!move) break;
+      d = graph.transitions(d)[*move->transition].target;
+    }
+    return d;
+  };
+  const bool controller = strategy.player == game::Strategy::Player::controller;
+  std::string out =
+      "digraph strategy {\n  rankdir=TB;\n  node [shape=box, fontsize=10];\n  edge [fontsize=9];\n";
+  out += "  label=" +
+         models::dot_quoted(controller ? "Strategy of the controller (dashed: the environment, forced)"
+                                       : "Counter-strategy of the environment") +
+         ";\n";
+  std::set<solver::DiscreteId> drawn;
+  auto node = [&](solver::DiscreteId d, const std::string& extra) {
+    if (!drawn.insert(d).second) return;
+    out += "  s" + std::to_string(d) +
+           " [label=" + models::dot_quoted(dot_lines(state_line(graph, g, d)) + extra) +
+           (plant.count(d) ? "" : ", style=rounded, peripheries=2") + "];\n";
+  };
+  for (const auto& s : shown.states) {
+    std::string wait;
+    for (const auto& r : s.rules)
+      if (!r.transition) wait = "\nwait while " + game::federation_text(graph, r.zone);
+    node(s.discrete, wait);
+  }
+  for (const auto& s : shown.states) {
+    const auto& transitions = graph.transitions(s.discrete);
+    for (const auto& r : s.rules) {
+      if (!r.transition) continue;
+      const solver::Transition& t = transitions[*r.transition];
+      std::string moves;
+      for (const auto& e : t.edges)
+        if (!is_observer(g, g.system().processes[static_cast<std::size_t>(e.process)]))
+          moves += (moves.empty() ? "" : " + ") + move_name(g.system(), e);
+      const solver::DiscreteId target = next_plant_state(t.target);
+      node(target, "");
+      out += "  s" + std::to_string(s.discrete) + " -> s" + std::to_string(target) +
+             " [label=" + models::dot_quoted(moves + "\nwhen " + game::federation_text(graph, r.zone)) +
+             (t.controllable ? "" : ", style=dashed") + "];\n";
+    }
+  }
+  return out + "}\n";
+}
+
+}  // namespace gotiga::report
