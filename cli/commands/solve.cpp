@@ -101,7 +101,7 @@ Answer solve_control(const lang::CheckedSystem& system, const lang::CheckedQuery
     if (strategy_format == "dot") answer.strategy_text = report::strategy_dot(graph, strategy);
     if (!strategy_format.empty()) answer.strategy_json = report::strategy_json(graph, strategy);
     if (controller.recheck) {
-      ControllerReport report =
+      report::ControllerReport report =
           report_controller(graph, result, strategy, solved.objective, controller, options.solver.max_states);
       answer.controller_status = std::move(report.status);
       answer.controller_message = std::move(report.text);

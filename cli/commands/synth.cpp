@@ -26,6 +26,7 @@
 #include "gotiga/models/stopwatch.hpp"
 #include "gotiga/models/text.hpp"
 #include "gotiga/report/strategy.hpp"
+#include "gotiga/report/synthesis.hpp"
 #include "gotiga/report/synthesis_strategy.hpp"
 #include "gotiga/solver/game/solve_query.hpp"
 #include "gotiga/solver/game/strategy.hpp"
@@ -145,7 +146,7 @@ int run_synth(const po::variables_map& vm) {
   controller.independent_check = [&](const game::ClosedLoop& loop) {
     return synthesis::recheck_constraints(g, loop, options.solver.max_states);
   };
-  ControllerReport controller_report;
+  report::ControllerReport controller_report;
   if (limit.empty() && (!strategy_format.empty() || want_dot || controller.recheck)) {
     strategy = game::extract_strategy(*graph, result);
     if (controller.recheck) {
@@ -197,94 +198,27 @@ int run_synth(const po::variables_map& vm) {
                    : result.winning                        ? exit_success
                                                            : exit_not_satisfied;
 
-  std::size_t pta_locations = 0, pta_edges = 0, pta_clocks = 0;
-  if (g.unfolding()) {
-    pta_locations = g.unfolding()->report.locations;
-    pta_edges = g.unfolding()->report.edges;
-    pta_clocks = g.unfolding()->report.clocks;
-  }
-  const lang::SystemSummary sizes = g.system().summary();
-
+  report::SynthReport summary{g,
+                              result.winning,
+                              limit,
+                              result.states,
+                              {g.times().unfold, g.times().compose, solve_seconds, total_seconds},
+                              peak_memory_kib(),
+                              written,
+                              controller_report,
+                              strategy ? strategy_format : "",
+                              strategy_output,
+                              omitted};
   if (json) {
-    std::ostringstream j;
-    j << "{\n  \"verdict\": "
-      << models::json_quoted(!limit.empty()   ? "undecided"
-                             : result.winning ? "winning"
-                                              : "not_winning");
-    if (!limit.empty()) j << ",\n  \"message\": " << models::json_quoted(limit);
-    j << ",\n  \"query\": " << models::json_quoted(g.query()) << ",\n  \"program\": ";
-    if (g.unfolding())
-      j << "{\"file\": " << models::json_quoted(g.inputs().program_file)
-        << ", \"locations\": " << pta_locations << ", \"edges\": " << pta_edges
-        << ", \"clocks\": " << pta_clocks << "}";
-    else
-      j << "null";
-    j << ",\n  \"platforms\": [";
-    for (std::size_t i = 0; i < g.inputs().platform_files.size(); ++i)
-      j << (i ? ", " : "") << models::json_quoted(g.inputs().platform_files[i]);
-    j << "],\n  \"observers\": [";
-    for (std::size_t i = 0; i < g.observers().observers.size(); ++i) {
-      const auto& o = g.observers().observers[i];
-      j << (i ? ", " : "") << "{\"constraint\": " << models::json_quoted(o.constraint_name)
-        << ", \"locations\": " << o.location_count() << ", \"clocks\": " << o.clocks << "}";
-    }
-    j << "],\n  \"network\": {\"processes\": " << sizes.processes << ", \"locations\": " << sizes.locations
-      << ", \"edges\": " << sizes.edges << ", \"clocks\": " << sizes.clocks
-      << ", \"variables\": " << sizes.variables << "},\n  \"states\": " << result.states
-      << ",\n  \"seconds\": {\"unfold\": " << g.times().unfold << ", \"compose\": " << g.times().compose
-      << ", \"solve\": " << solve_seconds << ", \"total\": " << total_seconds
-      << "},\n  \"peak_memory_kib\": " << peak_memory_kib() << ",\n  \"written\": [";
-    for (std::size_t i = 0; i < written.size(); ++i) j << (i ? ", " : "") << models::json_quoted(written[i]);
-    j << "]";
-    if (!controller_report.json.empty()) j << ",\n  \"recheck\": " << controller_report.json;
-    if (strategy && strategy_format == "json") j << ",\n  \"strategy\": " << strategy_output;
-    j << ",\n  \"exit_code\": " << code << "\n}\n";
-    std::cout << j.str();
+    std::cout << report::synth_json(summary, code);
     return code;
   }
-
+  const report::SynthText text = report::synth_text(summary);
   std::ostream& out = strategy_format == "dot" ? std::cerr : std::cout;
-  if (g.unfolding())
-    out << "program     " << g.inputs().program_file << ": PTA with " << pta_locations << " locations, "
-        << pta_edges << " edges, " << pta_clocks << " clocks\n";
-  for (const auto& p : g.inputs().platform_files) out << "platform    " << p << "\n";
-  for (const auto& o : g.observers().observers)
-    out << "constraint  " << o.constraint_name << ": observer with " << o.location_count() << " locations, "
-        << o.clocks << " clocks\n";
-  out << "game        " << sizes.processes << " processes, " << sizes.clocks << " clocks, " << result.states
-      << " symbolic states explored\n"
-      << "objective   " << g.query() << "\n";
-  if (!limit.empty())
-    out << "Property is UNDECIDED: " << limit << ".\n";
-  else
-    out << (result.winning ? "Property is satisfied: a controller exists.\n"
-                           : "Property is NOT satisfied: no controller can guarantee the objective.\n");
-  char timing[160];
-  std::snprintf(timing, sizeof timing,
-                "time        %.3f s (unfold %.3f, compose %.3f, solve %.3f), peak memory %ld KiB\n",
-                total_seconds, g.times().unfold, g.times().compose, solve_seconds, peak_memory_kib());
-  out << timing;
-  if (!controller_report.text.empty() && controller_report.status != "refused")
-    out << controller_report.text << "\n";
-  if (!limit.empty()) std::cerr << "gotiga synth: resource limit: " << limit << "\n";
-  if (controller_report.status == "failed")
-    std::cerr << "error: internal error: the strategy's controller fails its re-verification\n";
-  else if (controller_report.status == "refused" || controller_report.status == "limit")
-    std::cerr << "error: no controller written: " << controller_report.text << "\n";
-  for (const auto& w : written) out << "wrote       " << w << "\n";
-  if (!strategy_output.empty()) {
-    if (strategy_format == "text") {
-      std::cout << "\n"
-                << (result.winning ? "Strategy for the controller"
-                                   : "Counter-strategy of the environment (how it defeats every controller)")
-                << (omitted ? " (" + std::to_string(omitted) +
-                                  " observer bookkeeping or already-lost states left out)"
-                            : "")
-                << ":\n";
-    }
-    std::cout << strategy_output;
-    if (strategy_format == "text") std::cout << "\n";
-  }
+  out << text.summary;
+  std::cerr << text.errors;
+  out << text.written;
+  std::cout << text.strategy;
   return code;
 }
 

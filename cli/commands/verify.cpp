@@ -9,7 +9,6 @@
 
 #include <ctime>
 #include <iostream>
-#include <sstream>
 #include <string>
 
 #include "gotiga/cli/command.hpp"
@@ -18,108 +17,13 @@
 #include "gotiga/cli/model_input.hpp"
 #include "gotiga/models/language/checked_system.hpp"
 #include "gotiga/models/text.hpp"
+#include "gotiga/report/verification.hpp"
 #include "gotiga/solver/checker/model_checker.hpp"
 
 namespace gotiga::cli {
 namespace {
 
 namespace lang = models::language;
-
-struct Outcome {
-  const lang::CheckedQuery* query = nullptr;
-  std::string status;  // satisfied, not_satisfied, limit, refused, error
-  std::string message;
-  solver::CheckResult result;
-  double cpu_seconds = 0;  // result.statistics.seconds is wall-clock time
-};
-
-void print_text(const Outcome& o, bool with_trace) {
-  std::cout << "Query " << o.query->index + 1 << ": " << models::one_line(o.query->formula) << "\n";
-  if (o.status == "satisfied") {
-    std::cout << "Property is satisfied.\n";
-  } else if (o.status == "not_satisfied") {
-    std::cout << "Property is NOT satisfied.\n";
-  } else if (o.status == "limit") {
-    std::cout << "Property is UNDECIDED: " << o.message << "\n";
-  } else {
-    std::cout << "Property is not checked: " << o.message << "\n";
-  }
-  if (o.status == "satisfied" || o.status == "not_satisfied" || o.status == "limit") {
-    const auto& s = o.result.statistics;
-    std::ostringstream line;
-    line.setf(std::ios::fixed);
-    line.precision(3);
-    line << "  states explored: " << s.explored << ", zones stored: " << s.stored
-         << ", discrete states: " << s.discrete_states << ", time: " << s.seconds << " s (CPU "
-         << o.cpu_seconds << " s), memory: " << s.memory_bytes / 1024 << " KiB\n";
-    std::cout << line.str();
-  }
-  if (!with_trace || !o.result.trace) return;
-  const auto& t = *o.result.trace;
-  std::cout << "  Diagnostic trace (" << t.kind << "), symbolic:\n";
-  for (std::size_t k = 0; k < t.symbolic.size(); ++k) {
-    const auto& s = t.symbolic[k];
-    if (!s.transition.empty()) std::cout << "    --> " << s.transition << "\n";
-    if (t.loop_start == static_cast<std::int64_t>(k)) std::cout << "    [loop starts here]\n";
-    std::cout << "    State " << k << ": " << s.state << "\n      zone: " << s.zone << "\n";
-  }
-  if (t.loop_start >= 0)
-    std::cout << "    [the last state is included in state " << t.loop_start << ": the loop repeats]\n";
-  if (!t.ending.empty()) std::cout << "    path ends: " << t.ending << "\n";
-  if (!t.concrete.empty()) {
-    std::cout << "  Concrete run:\n    start:";
-    for (const auto& [name, value] : t.initial_clocks) std::cout << " " << name << "=" << value;
-    std::cout << "\n";
-    for (const auto& c : t.concrete) {
-      std::cout << "    delay " << c.delay;
-      if (!c.transition.empty()) std::cout << ", then " << c.transition;
-      std::cout << "\n      ->";
-      if (c.transition.empty()) std::cout << " (end)";
-      std::cout << " " << c.state;
-      for (const auto& [name, value] : c.clocks) std::cout << " " << name << "=" << value;
-      std::cout << "\n";
-    }
-  } else if (!t.concrete_note.empty()) {
-    std::cout << "  Concrete run: " << t.concrete_note << "\n";
-  }
-}
-
-std::string json_outcome(const Outcome& o) {
-  std::ostringstream out;
-  const auto& s = o.result.statistics;
-  out << "    {\"index\": " << o.query->index + 1
-      << ", \"formula\": " << models::json_quoted(o.query->formula)
-      << ", \"kind\": " << models::json_quoted(lang::query_kind_name(o.query->kind))
-      << ", \"status\": " << models::json_quoted(o.status);
-  if (!o.message.empty()) out << ", \"message\": " << models::json_quoted(o.message);
-  out << ", \"statistics\": {\"explored\": " << s.explored << ", \"stored\": " << s.stored
-      << ", \"discrete_states\": " << s.discrete_states << ", \"seconds\": " << s.seconds
-      << ", \"cpu_seconds\": " << o.cpu_seconds << ", \"memory_bytes\": " << s.memory_bytes << "}";
-  if (o.result.trace) {
-    const auto& t = *o.result.trace;
-    out << ",\n     \"trace\": {\"kind\": " << models::json_quoted(t.kind)
-        << ", \"loop_start\": " << t.loop_start << ", \"ending\": " << models::json_quoted(t.ending)
-        << ", \"symbolic\": [";
-    for (std::size_t k = 0; k < t.symbolic.size(); ++k)
-      out << (k ? ", " : "") << "{\"transition\": " << models::json_quoted(t.symbolic[k].transition)
-          << ", \"state\": " << models::json_quoted(t.symbolic[k].state)
-          << ", \"zone\": " << models::json_quoted(t.symbolic[k].zone) << "}";
-    out << "], \"concrete\": [";
-    for (std::size_t k = 0; k < t.concrete.size(); ++k) {
-      const auto& c = t.concrete[k];
-      out << (k ? ", " : "") << "{\"delay\": " << models::json_quoted(c.delay)
-          << ", \"transition\": " << models::json_quoted(c.transition)
-          << ", \"state\": " << models::json_quoted(c.state) << ", \"clocks\": {";
-      for (std::size_t j = 0; j < c.clocks.size(); ++j)
-        out << (j ? ", " : "") << models::json_quoted(c.clocks[j].first) << ": "
-            << models::json_quoted(c.clocks[j].second);
-      out << "}}";
-    }
-    out << "], \"concrete_note\": " << models::json_quoted(t.concrete_note) << "}";
-  }
-  out << "}";
-  return out.str();
-}
 
 int run_verify(const po::variables_map& vm) {
   const auto model = vm["model"].as<std::string>();
@@ -170,9 +74,9 @@ int run_verify(const po::variables_map& vm) {
   const std::vector<const lang::CheckedQuery*> selected = select_queries(*checked, number, model);
 
   bool any_false = false, any_limit = false, any_refused = false;
-  std::vector<Outcome> outcomes;
+  std::vector<report::QueryOutcome> outcomes;
   for (const auto* q : selected) {
-    Outcome o;
+    report::QueryOutcome o;
     o.query = q;
     spdlog::info("verifying query {}: {}", q->index + 1, models::one_line(q->formula));
     try {
@@ -201,7 +105,7 @@ int run_verify(const po::variables_map& vm) {
       any_refused = true;
       print_diagnostics({model_error_diagnostic(e)});
     }
-    if (!json) print_text(o, with_trace);
+    if (!json) std::cout << report::outcome_text(o, with_trace);
     outcomes.push_back(std::move(o));
   }
   const int code = any_limit     ? exit_internal
@@ -211,7 +115,7 @@ int run_verify(const po::variables_map& vm) {
   if (json) {
     std::cout << "{\n  \"file\": " << models::json_quoted(model) << ",\n  \"queries\": [\n";
     for (std::size_t k = 0; k < outcomes.size(); ++k)
-      std::cout << json_outcome(outcomes[k]) << (k + 1 < outcomes.size() ? ",\n" : "\n");
+      std::cout << report::outcome_json(outcomes[k]) << (k + 1 < outcomes.size() ? ",\n" : "\n");
     std::cout << "  ],\n  \"exit_code\": " << code << "\n}\n";
   }
   return code;

@@ -1,0 +1,116 @@
+#include "gotiga/report/synthesis.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+#include "gotiga/models/text.hpp"
+
+namespace gotiga::report {
+
+namespace {
+
+struct ProgramSize {
+  std::size_t locations = 0, edges = 0, clocks = 0;
+};
+
+ProgramSize program_size(const synthesis::Game& g) {
+  if (!g.unfolding()) return {};
+  return {g.unfolding()->report.locations, g.unfolding()->report.edges, g.unfolding()->report.clocks};
+}
+
+}  // namespace
+
+std::string synth_json(const SynthReport& report, int exit_code) {
+  const synthesis::Game& g = report.game;
+  const auto [pta_locations, pta_edges, pta_clocks] = program_size(g);
+  const models::language::SystemSummary sizes = g.system().summary();
+  const std::string& limit = report.limit;
+  std::ostringstream j;
+  j << "{\n  \"verdict\": "
+    << models::json_quoted(!limit.empty()   ? "undecided"
+                           : report.winning ? "winning"
+                                            : "not_winning");
+  if (!limit.empty()) j << ",\n  \"message\": " << models::json_quoted(limit);
+  j << ",\n  \"query\": " << models::json_quoted(g.query()) << ",\n  \"program\": ";
+  if (g.unfolding())
+    j << "{\"file\": " << models::json_quoted(g.inputs().program_file) << ", \"locations\": " << pta_locations
+      << ", \"edges\": " << pta_edges << ", \"clocks\": " << pta_clocks << "}";
+  else
+    j << "null";
+  j << ",\n  \"platforms\": [";
+  for (std::size_t i = 0; i < g.inputs().platform_files.size(); ++i)
+    j << (i ? ", " : "") << models::json_quoted(g.inputs().platform_files[i]);
+  j << "],\n  \"observers\": [";
+  for (std::size_t i = 0; i < g.observers().observers.size(); ++i) {
+    const auto& o = g.observers().observers[i];
+    j << (i ? ", " : "") << "{\"constraint\": " << models::json_quoted(o.constraint_name)
+      << ", \"locations\": " << o.location_count() << ", \"clocks\": " << o.clocks << "}";
+  }
+  j << "],\n  \"network\": {\"processes\": " << sizes.processes << ", \"locations\": " << sizes.locations
+    << ", \"edges\": " << sizes.edges << ", \"clocks\": " << sizes.clocks
+    << ", \"variables\": " << sizes.variables << "},\n  \"states\": " << report.states
+    << ",\n  \"seconds\": {\"unfold\": " << report.seconds.unfold
+    << ", \"compose\": " << report.seconds.compose << ", \"solve\": " << report.seconds.solve
+    << ", \"total\": " << report.seconds.total << "},\n  \"peak_memory_kib\": " << report.peak_memory_kib
+    << ",\n  \"written\": [";
+  for (std::size_t i = 0; i < report.written.size(); ++i)
+    j << (i ? ", " : "") << models::json_quoted(report.written[i]);
+  j << "]";
+  if (!report.controller.json.empty()) j << ",\n  \"recheck\": " << report.controller.json;
+  if (report.strategy_format == "json") j << ",\n  \"strategy\": " << report.strategy;
+  j << ",\n  \"exit_code\": " << exit_code << "\n}\n";
+  return j.str();
+}
+
+SynthText synth_text(const SynthReport& report) {
+  const synthesis::Game& g = report.game;
+  const auto [pta_locations, pta_edges, pta_clocks] = program_size(g);
+  const models::language::SystemSummary sizes = g.system().summary();
+  const std::string& limit = report.limit;
+  std::ostringstream out, errors, written, strategy;
+  if (g.unfolding())
+    out << "program     " << g.inputs().program_file << ": PTA with " << pta_locations << " locations, "
+        << pta_edges << " edges, " << pta_clocks << " clocks\n";
+  for (const auto& p : g.inputs().platform_files) out << "platform    " << p << "\n";
+  for (const auto& o : g.observers().observers)
+    out << "constraint  " << o.constraint_name << ": observer with " << o.location_count() << " locations, "
+        << o.clocks << " clocks\n";
+  out << "game        " << sizes.processes << " processes, " << sizes.clocks << " clocks, " << report.states
+      << " symbolic states explored\n"
+      << "objective   " << g.query() << "\n";
+  if (!limit.empty())
+    out << "Property is UNDECIDED: " << limit << ".\n";
+  else
+    out << (report.winning ? "Property is satisfied: a controller exists.\n"
+                           : "Property is NOT satisfied: no controller can guarantee the objective.\n");
+  char timing[160];
+  std::snprintf(timing, sizeof timing,
+                "time        %.3f s (unfold %.3f, compose %.3f, solve %.3f), peak memory %ld KiB\n",
+                report.seconds.total, report.seconds.unfold, report.seconds.compose, report.seconds.solve,
+                report.peak_memory_kib);
+  out << timing;
+  if (!report.controller.text.empty() && report.controller.status != "refused")
+    out << report.controller.text << "\n";
+  if (!limit.empty()) errors << "gotiga synth: resource limit: " << limit << "\n";
+  if (report.controller.status == "failed")
+    errors << "error: internal error: the strategy's controller fails its re-verification\n";
+  else if (report.controller.status == "refused" || report.controller.status == "limit")
+    errors << "error: no controller written: " << report.controller.text << "\n";
+  for (const auto& w : report.written) written << "wrote       " << w << "\n";
+  if (!report.strategy.empty()) {
+    if (report.strategy_format == "text") {
+      strategy << "\n"
+               << (report.winning ? "Strategy for the controller"
+                                  : "Counter-strategy of the environment (how it defeats every controller)")
+               << (report.omitted ? " (" + std::to_string(report.omitted) +
+                                        " observer bookkeeping or already-lost states left out)"
+                                  : "")
+               << ":\n";
+    }
+    strategy << report.strategy;
+    if (report.strategy_format == "text") strategy << "\n";
+  }
+  return {out.str(), errors.str(), written.str(), strategy.str()};
+}
+
+}  // namespace gotiga::report

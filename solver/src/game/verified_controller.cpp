@@ -1,0 +1,57 @@
+#include "gotiga/solver/game/verified_controller.hpp"
+
+#include "gotiga/models/stopwatch.hpp"
+
+namespace gotiga::solver::game {
+
+VerifiedController verify_controller(ZoneGraph& graph, const GameResult& result, const Strategy& strategy,
+                                     const Objective& objective, const RecheckOptions& options,
+                                     const IndependentCheck& independent_check) {
+  VerifiedController answer;
+  if (!result.winning) return answer;
+  const auto export_start = std::chrono::steady_clock::now();
+  try {
+    answer.loop = build_controller(graph, result, strategy, objective);
+  } catch (const ControllerRefused& e) {
+    answer.status = VerifiedController::Status::refused;
+    answer.refusal = e.what();
+    return answer;
+  }
+  answer.export_seconds = models::seconds_since(export_start);
+  RecheckResult& r = answer.recheck;
+  r = recheck(answer.loop, options);
+  // The recheck judges every encoding: where the moves taken early at open
+  // starts close a zero-time cycle, build without them; where the strategy
+  // must act inside an open time interval, re-verify the closed loop with
+  // strict invariants (only a file cannot have them).
+  using Status = RecheckResult::Status;
+  ControllerOptions variant;
+  if (r.status == Status::failed || r.status == Status::refused) {
+    variant.take_at_open_starts = false;
+    answer.rebuilds.push_back("rebuilt without moves taken early at open starts (" + r.reason + ")");
+    answer.loop = build_controller(graph, result, strategy, objective, variant);
+    r = recheck(answer.loop, options);
+  }
+  if (r.status == Status::refused) {
+    variant.strict_invariants = true;
+    answer.rebuilds.push_back("rebuilt with strict invariants (" + r.reason + ")");
+    answer.loop = build_controller(graph, result, strategy, objective, variant);
+    r = recheck(answer.loop, options);
+  }
+  if (r.passed() && independent_check) {
+    try {
+      answer.independent = independent_check(answer.loop);
+    } catch (const ControllerRefused& e) {
+      answer.independent.emplace();
+      answer.independent->reason = e.what();
+    }
+  }
+  const RecheckResult& last = answer.last();
+  answer.status = last.passed()                          ? VerifiedController::Status::passed
+                  : last.status == Status::limit_reached ? VerifiedController::Status::limit
+                  : last.status == Status::refused       ? VerifiedController::Status::refused
+                                                         : VerifiedController::Status::failed;
+  return answer;
+}
+
+}  // namespace gotiga::solver::game
