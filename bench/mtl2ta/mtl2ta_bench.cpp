@@ -8,7 +8,7 @@
 #include "gotiga/mtl2ta/grounding.hpp"
 #include "gotiga/mtl2ta/observer.hpp"
 #include "gotiga/mtl2ta/parser.hpp"
-#include "gotiga/mtl2ta/runner.hpp"
+#include "support/observer_runner.hpp"
 
 namespace {
 

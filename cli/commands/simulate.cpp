@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "gotiga/cli/command.hpp"
+#include "gotiga/cli/game_options.hpp"
 #include "gotiga/cli/limit_options.hpp"
 #include "gotiga/cli/model_input.hpp"
 #include "gotiga/cli/synthesis_input.hpp"
@@ -76,9 +77,7 @@ int simulate(const po::variables_map& vm) {
   }
   game::check_game_restrictions(*system);
 
-  game::QueryOptions query_options;
-  query_options.max_successors = vm["max-successors"].as<std::size_t>();
-  game::SolvedQuery solved = game::solve_query(*system, *query, query_options);
+  game::SolvedQuery solved = game::solve_query(*system, *query, game_query_options(vm));
   synthesis::RunChecker* run_checker = checker ? &*checker : nullptr;
   const report::SimulationContext context{
       *solved.graph, *query,         synth ? &*synth : nullptr, run_checker,

@@ -14,6 +14,7 @@
 #include "gotiga/cli/command.hpp"
 #include "gotiga/cli/controller_report.hpp"
 #include "gotiga/cli/file_roles.hpp"
+#include "gotiga/cli/game_options.hpp"
 #include "gotiga/cli/limit_options.hpp"
 #include "gotiga/cli/logging.hpp"
 #include "gotiga/cli/model_input.hpp"
@@ -46,51 +47,16 @@ struct Answer {
   std::string controller_json;  // the "recheck" JSON object
 };
 
-game::QueryOptions query_options(const po::variables_map& vm) {
-  game::QueryOptions options;
-  const auto algorithm = vm["algorithm"].as<std::string>();
-  if (algorithm == "otf")
-    options.solver.algorithm = game::Algorithm::on_the_fly;
-  else if (algorithm == "backward")
-    options.solver.algorithm = game::Algorithm::backward;
-  else
-    throw models::InputError({}, "--algorithm must be otf or backward, not '" + algorithm + "'");
-  const auto order = vm["order"].as<std::string>();
-  if (order == "bfs")
-    options.solver.forward_order = game::SearchOrder::breadth_first;
-  else if (order == "dfs")
-    options.solver.forward_order = game::SearchOrder::depth_first;
-  else
-    throw models::InputError({}, "--order must be bfs or dfs, not '" + order + "'");
-  const auto priority = vm["priority"].as<std::string>();
-  if (priority == "auto")
-    options.priority = game::Priority::automatic;
-  else if (priority == "backward")
-    options.priority = game::Priority::backward;
-  else if (priority == "forward")
-    options.priority = game::Priority::forward;
-  else
-    throw models::InputError({}, "--priority must be auto, backward or forward, not '" + priority + "'");
-  options.solver.max_states = vm["max-states"].as<std::size_t>();
-  options.max_successors = vm["max-successors"].as<std::size_t>();
-  return options;
-}
-
 Answer solve_control(const lang::CheckedSystem& system, const lang::CheckedQuery& query,
                      game::QueryOptions options, const std::string& strategy_format,
                      const ControllerRequest& controller) {
   Answer answer;
   answer.query = &query;
   const auto start = std::chrono::steady_clock::now();
-  if (stderr_is_terminal()) {
-    options.solver.progress = [start](std::size_t states, std::size_t waiting) {
-      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::cerr << "\r  states " << states << ", waiting " << waiting << ", " << static_cast<long>(s)
-                << " s   " << std::flush;
-    };
-  }
-  const game::SolvedQuery solved = game::solve_query(system, query, options);
-  if (options.solver.progress) std::cerr << "\r" << std::string(60, ' ') << "\r" << std::flush;
+  const game::SolvedQuery solved = [&] {
+    const SolveProgress progress(options, true);
+    return game::solve_query(system, query, options);
+  }();
   solver::ZoneGraph& graph = *solved.graph;
   const game::GameResult& result = solved.result;
   answer.status = result.winning ? "satisfied" : "not_satisfied";
@@ -141,12 +107,9 @@ int run_solve(const po::variables_map& vm) {
   const auto model_path = vm["model"].as<std::string>();
   const std::string query_path = vm.count("queries") ? vm["queries"].as<std::string>() : "";
   const bool json = vm.count("json") > 0;
-  std::string strategy_format = vm.count("strategy") ? vm["strategy"].as<std::string>() : "";
-  if (!strategy_format.empty() && strategy_format != "text" && strategy_format != "json" &&
-      strategy_format != "dot")
-    throw models::InputError({}, "--strategy must be text, json or dot, not '" + strategy_format + "'");
+  std::string strategy_format = cli::strategy_format(vm);
   if (json && strategy_format == "text") strategy_format = "json";
-  const game::QueryOptions options = query_options(vm);
+  const game::QueryOptions options = game_query_options(vm);
   ControllerRequest controller;
   if (vm.count("controller")) controller.file = vm["controller"].as<std::string>();
   controller.recheck = vm.count("recheck") > 0 || !controller.file.empty();

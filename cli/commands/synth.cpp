@@ -15,6 +15,7 @@
 #include "gotiga/cli/command.hpp"
 #include "gotiga/cli/controller_report.hpp"
 #include "gotiga/cli/file_roles.hpp"
+#include "gotiga/cli/game_options.hpp"
 #include "gotiga/cli/graphviz.hpp"
 #include "gotiga/cli/limit_options.hpp"
 #include "gotiga/cli/logging.hpp"
@@ -80,15 +81,10 @@ void write_dot(const std::string& path, const std::string& text, bool png,
 int run_synth(const po::variables_map& vm) {
   const auto total_start = std::chrono::steady_clock::now();
   const bool json = vm.count("json") > 0;
-  std::string strategy_format = vm.count("strategy") ? vm["strategy"].as<std::string>() : "";
-  if (!strategy_format.empty() && strategy_format != "text" && strategy_format != "json" &&
-      strategy_format != "dot")
-    throw models::InputError({}, "--strategy must be text, json or dot, not '" + strategy_format + "'");
+  const std::string strategy_format = cli::strategy_format(vm);
   exporters::ExportOptions export_options;
   export_options.profile = exporters::parse_profile(vm["profile"].as<std::string>());
-  const std::string algorithm = vm["algorithm"].as<std::string>();
-  if (algorithm != "otf" && algorithm != "backward")
-    throw models::InputError({}, "--algorithm must be otf or backward, not '" + algorithm + "'");
+  game::QueryOptions options = game_query_options(vm);
 
   const synthesis::Inputs inputs = synthesis_inputs(vm);
   check_files(vm, inputs, export_options.profile);
@@ -107,30 +103,17 @@ int run_synth(const po::variables_map& vm) {
   }
 
   const auto solve_start = std::chrono::steady_clock::now();
-  game::QueryOptions options;
-  options.solver.algorithm = algorithm == "otf" ? game::Algorithm::on_the_fly : game::Algorithm::backward;
-  options.solver.max_states = vm["max-states"].as<std::size_t>();
-  options.max_successors = vm["max-successors"].as<std::size_t>();
-  if (stderr_is_terminal() && !json) {
-    options.solver.progress = [solve_start](std::size_t states, std::size_t waiting) {
-      std::cerr << "\r  states " << states << ", waiting " << waiting << ", "
-                << static_cast<long>(models::seconds_since(solve_start)) << " s   " << std::flush;
-    };
-  }
   game::SolvedQuery solved;
   // Past --max-states the game is undecided: the report says so, with the
   // states stored by then (exit 3).
   std::string limit;
   try {
+    const SolveProgress progress(options, !json);
     solved = game::solve_query(g.system(), g.objective(), options);
   } catch (const game::StateLimitReached& e) {
     limit = with_limit_option(e.what(), e.kind());
     solved.result.states = e.states();
-  } catch (const models::ResourceLimit&) {
-    if (options.solver.progress) std::cerr << "\n";
-    throw;
   }
-  if (options.solver.progress) std::cerr << "\r" << std::string(60, ' ') << "\r" << std::flush;
   const double solve_seconds = models::seconds_since(solve_start);
   solver::ZoneGraph* graph = solved.graph.get();  // null when the game is undecided
   const game::GameResult& result = solved.result;

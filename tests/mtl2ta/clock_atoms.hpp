@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "gotiga/mtl2ta/evaluator.hpp"
-#include "gotiga/mtl2ta/runner.hpp"
+#include "support/observer_runner.hpp"
 
 namespace gotiga::mtl2ta::testing {
 

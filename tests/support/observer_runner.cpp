@@ -1,4 +1,4 @@
-#include "gotiga/mtl2ta/runner.hpp"
+#include "support/observer_runner.hpp"
 
 #include <cctype>
 #include <functional>
