@@ -84,6 +84,14 @@ bool only_initial_requests(const FormulaPtr& alpha) {
   return false;
 }
 
+// ψ can hold at position 0 only: First, or a conjunction with a First conjunct.
+bool only_at_position_zero(const Formula& f) {
+  if (f.op == Op::first) return true;
+  if (f.op == Op::conjunction)
+    return only_at_position_zero(*f.operands[0]) || only_at_position_zero(*f.operands[1]);
+  return false;
+}
+
 // Negation normal form of the future structure; past subformulas stay whole.
 FormulaPtr nnf(const FormulaPtr& f, bool neg) {
   if (is_past(*f)) return neg ? negate(f) : f;
@@ -126,25 +134,10 @@ FormulaPtr nnf(const FormulaPtr& f, bool neg) {
   }
 }
 
-void check_past_interval(const Formula& f) {
-  if (!(f.op == Op::once || f.op == Op::historically || f.op == Op::since)) return;
-  const Interval& iv = f.interval;
-  if (iv.is_all() || iv.starts_at_zero() || !iv.upper) return;
-  std::string op = f.op == Op::once ? "O" : f.op == Op::historically ? "H" : "S";
-  throw Rejected{f.where,
-                 "'" + to_string(f) + "': " + op + iv.to_string() +
-                     " is not determinisable with one clock (the observer would have to remember every "
-                     "position in a time window); past intervals must be [0,b], [0,b), <=b, <b, [a,inf), "
-                     "(a,inf), >=a or >a"};
-}
-void check_past(const Formula& f) {
-  check_past_interval(f);
-  for (const auto& o : f.operands) check_past(*o);
-}
-
 struct Response {
   FormulaPtr alpha, hold, goal;  // ∀j: α(j) ∨ (hold U_I goal)(j)
   Interval interval;
+  bool initial_only = false;  // requested at position 0 only (¬First is a disjunct of α)
 };
 
 struct Obligations {
@@ -157,7 +150,6 @@ struct Obligations {
 void obligation(const FormulaPtr& alpha, const FormulaPtr& psi, Obligations& out) {
   if (alpha->op == Op::truth) return;  // never asked: vacuous
   if (is_past(*psi)) {
-    check_past(*psi);
     out.safety.push_back(disjoin(alpha, psi));
     return;
   }
@@ -173,7 +165,6 @@ void obligation(const FormulaPtr& alpha, const FormulaPtr& psi, Obligations& out
       FormulaPtr future;
       for (const auto& d : ds) {
         if (is_past(*d)) {
-          check_past(*d);
           past.push_back(d);
         } else if (future) {
           throw Rejected{psi->where,
@@ -191,13 +182,6 @@ void obligation(const FormulaPtr& alpha, const FormulaPtr& psi, Obligations& out
     case Op::globally: {
       const Interval& iv = psi->interval;
       bool initial = only_initial_requests(alpha);
-      if (!initial && !iv.is_all() && !iv.starts_at_zero() && iv.upper)
-        throw Rejected{
-            psi->where,
-            "'" + to_string(psi) + "' under G: G" + iv.to_string() +
-                " with a lower bound > 0 and a finite upper bound is not determinisable in general "
-                "(pastified it needs O" +
-                iv.to_string() + ", i.e. a clock per position in the window); use [0,b], [0,b) or [a,inf)"};
       if (!initial) out.pastified = true;
       if (initial && !iv.is_all()) out.timed_top = true;
       // With initial requests only, ¬α can hold at position 0 alone, so O_I(¬α)
@@ -219,18 +203,10 @@ void obligation(const FormulaPtr& alpha, const FormulaPtr& psi, Obligations& out
                              (is_until ? "U" : "F") +
                              " is not in the fragment (nested future operators are not determinisable "
                              "in general); the arguments of F and U must be past or state formulas"};
-      check_past(*hold);
-      check_past(*goal);
       const Interval& iv = psi->interval;
-      if (!iv.starts_at_zero() && !only_initial_requests(alpha))
-        throw Rejected{
-            psi->where,
-            "'" + to_string(psi) + "' under G: " + (is_until ? "U" : "F") + iv.to_string() +
-                " with a lower bound > 0 is not determinisable in general (requests can overlap and each "
-                "needs its own clock); under G only intervals starting at 0 are supported ([0,b], [0,b), "
-                "<=b, <b, or none)"};
-      if (only_initial_requests(alpha) && !iv.is_all()) out.timed_top = true;
-      out.responses.push_back(Response{alpha, hold, goal, iv});
+      const bool initial = only_initial_requests(alpha);
+      if (initial && !iv.is_all()) out.timed_top = true;
+      out.responses.push_back(Response{alpha, hold, goal, iv, initial});
       return;
     }
     default:
@@ -406,6 +382,10 @@ class Program {
     if (iv.upper) r = b_and(r, compare(clock, iv.upper_open ? "<" : "<=", *iv.upper));
     return r;
   }
+  BE lower_ok(const std::string& clock, const Interval& iv) {
+    if (iv.starts_at_zero()) return b_const(true);
+    return compare(clock, iv.lower_open ? ">" : ">=", iv.lower);
+  }
   BE upper_ok(const std::string& clock, const Interval& iv) {
     if (!iv.upper) return b_const(true);
     return compare(clock, iv.upper_open ? "<" : "<=", *iv.upper);
@@ -472,16 +452,18 @@ class Program {
           if (f->interval.is_all()) return b_not(first());
           return temp(b_and(b_not(first()), in_interval(start_clock(), f->interval)));
         }
-        return since(b_const(true), value(a[0]), f->interval);
+        return since(b_const(true), value(a[0]), f->interval, only_at_position_zero(*a[0]));
       case Op::since:
-        return since(value(a[0]), value(a[1]), f->interval);
+        return since(value(a[0]), value(a[1]), f->interval, only_at_position_zero(*a[1]));
       default:
         throw std::logic_error("not a past formula: " + to_string(f));
     }
   }
 
   // φ S_I ψ (O_I ψ = true S_I ψ). `valid`: some ψ before, with φ ever since.
-  BE since(const BE& phi, const BE& psi, const Interval& iv) {
+  // `single`: ψ can hold at position 0 only, so one clock is exact for every interval.
+  BE since(const BE& phi, const BE& psi, const Interval& iv, bool single) {
+    if (!single && !iv.starts_at_zero() && iv.upper) return windowed_since(phi, psi, iv);
     std::string valid = new_state();
     BE vvalid = b_var(valid);
     BE result = vvalid;
@@ -503,6 +485,72 @@ class Program {
     return v;
   }
 
+  // φ S_I ψ for a window I with a positive (or open) lower end and a finite
+  // upper end: the ψ positions are remembered in up to `obligations` slots
+  // (active bit, matured bit, clock since the position). A slot is freed when
+  // its clock passes the upper end, when φ fails, or when it had matured
+  // (clock inside the lower end) and a younger slot matures now: the younger
+  // one is in every later window the older one is in. ψ at the time stamp of
+  // the youngest slot shares it (same clock, and φ held in between). A ψ with
+  // every slot taken is an overflow (ObserverSet::overflow_predicate()).
+  BE windowed_since(const BE& phi, const BE& psi, const Interval& iv) {
+    struct Slot {
+      BE active, matured, lower, upper;
+      std::string active_name, matured_name, clock;
+    };
+    std::vector<Slot> slots;
+    BE result = b_const(false), newly_matured = b_const(false);
+    for (int k = 0; k < obligations; ++k) {
+      Slot s;
+      s.active_name = new_state();
+      s.matured_name = new_state();
+      s.clock = new_clock();
+      s.active = b_var(s.active_name);
+      s.matured = b_var(s.matured_name);
+      s.lower = lower_ok(s.clock, iv);
+      s.upper = upper_ok(s.clock, iv);
+      result = b_or(result, b_and(s.active, b_and(s.lower, s.upper)));
+      newly_matured = b_or(newly_matured, b_and(b_and(s.active, s.upper), b_and(s.lower, b_not(s.matured))));
+      slots.push_back(s);
+    }
+    const BE value = temp(result);
+    const BE superseded = temp(newly_matured);
+    const auto [shared, latest] = same_time_slot(psi, phi);
+    const BE need = temp(b_and(psi, b_not(shared)));
+    BE earlier_full = b_const(true);
+    for (const Slot& s : slots) {
+      const BE keep = temp(b_and(b_and(s.active, s.upper), b_and(phi, b_not(b_and(s.matured, superseded)))));
+      const BE allocate = temp(b_and(need, b_and(b_not(keep), earlier_full)));
+      earlier_full = b_and(earlier_full, keep);
+      add_reset(s.clock, allocate);
+      updates.emplace_back(s.active_name, temp(b_or(keep, allocate)));
+      updates.emplace_back(s.matured_name, temp(b_and(keep, s.lower)));
+    }
+    updates.emplace_back(latest.first, latest.second);
+    overflow = b_or(overflow, b_and(need, earlier_full));
+    windowed = true;
+    return value;
+  }
+
+ public:
+  // A new event (a ψ position, a request) at the time stamp of the youngest
+  // slot, which is still taken, shares that slot. Returns "shares" and the
+  // update of the state bit "a slot was taken at the current time stamp and
+  // is still valid" (`alive`: it stays valid through this position). Valid
+  // only for windows that exclude 0, so that a slot with clock 0 is never
+  // discharged or freed by its clock.
+  std::pair<BE, std::pair<std::string, BE>> same_time_slot(const BE& event, const BE& alive) {
+    const std::string latest = new_state();
+    const BE same_time = compare(step_clock(), "<=", 0);
+    const BE still = temp(b_and(b_and(b_var(latest), same_time), alive));
+    const BE shares = temp(b_and(event, still));
+    return {shares, {latest, temp(b_or(event, still))}};
+  }
+  int obligations = 2;           // slots per bounded-obligation construction
+  BE overflow = b_const(false);  // this position needs one slot more than there are
+  bool windowed = false;         // some construction uses slots
+
+ private:
   // An atom; one that compares plant clocks (`{gc > 3}`) is evaluated by
   // comparisons of the evaluation edge, as the observer's own clocks are:
   // positions are instants, and the guard reads the clock's value there.
@@ -642,6 +690,39 @@ BE substitute(const BE& e, const std::map<std::string, BE>& env) {
   }
 }
 
+// ∀j: α(j) ∨ (hold U_I goal)(j) for a window I = [a,b] with a positive (or
+// open) lower end: each open request has a slot (active bit, clock since the
+// request). An answer discharges every request whose clock is inside I; an
+// open request fails when its clock passes b or `hold` fails. Requests at
+// one time stamp share a slot (an answer needs a later time stamp, since
+// 0 is not in I). A request with every slot taken is an overflow. Returns
+// the violation; the slots' active bits are the pending state.
+BE windowed_response(Program& p, const BE& alpha, const BE& hold, const BE& goal, const Interval& iv,
+                     std::vector<std::string>& pendings) {
+  const BE request = p.temp(b_not(alpha));
+  const auto [shared, latest] = p.same_time_slot(request, b_const(true));
+  const BE need = p.temp(b_and(request, b_not(shared)));
+  BE violation = b_const(false), earlier_full = b_const(true);
+  for (int k = 0; k < p.obligations; ++k) {
+    const std::string active_name = p.new_state();
+    const std::string clock = p.new_clock();
+    const BE active = b_var(active_name);
+    const BE upper = p.upper_ok(clock, iv);
+    const BE discharged = p.temp(b_and(b_and(active, goal), b_and(p.lower_ok(clock, iv), upper)), "d");
+    const BE open = p.temp(b_and(active, b_not(discharged)));
+    violation = b_or(violation, p.temp(b_and(open, b_or(b_not(upper), b_not(hold))), "f"));
+    const BE allocate = p.temp(b_and(need, b_and(b_not(open), earlier_full)));
+    earlier_full = b_and(earlier_full, open);
+    p.add_reset(clock, allocate);
+    p.updates.emplace_back(active_name, p.temp(b_or(open, allocate)));
+    pendings.push_back(active_name);
+  }
+  p.updates.emplace_back(latest.first, latest.second);
+  p.overflow = b_or(p.overflow, b_and(need, earlier_full));
+  p.windowed = true;
+  return violation;
+}
+
 Observer build(const Constraint& c, int turn, int turn_count, const ObserverOptions& options) {
   const ObserverShape shape = options.shape;
   const ObserverNames& names = options.names;
@@ -653,6 +734,7 @@ Observer build(const Constraint& c, int turn, int turn_count, const ObserverOpti
 
   const std::string& prefix = names.prefix;
   Program p(prefix, options.plant_clocks);
+  p.obligations = options.obligations;
   Observer o;
   o.names = names;
   o.constraint_name = c.name;
@@ -664,10 +746,31 @@ Observer build(const Constraint& c, int turn, int turn_count, const ObserverOpti
   for (const FormulaPtr& s : ob.safety) violation = b_or(violation, b_not(p.value(s)));
 
   std::vector<std::string> pendings;
+  bool youngest_request = false;
   for (const Response& r : ob.responses) {
     BE alpha = p.value(r.alpha);
     BE hold = p.value(r.hold);
     BE goal = p.value(r.goal);
+    if (!r.initial_only && !r.interval.starts_at_zero()) {
+      if (r.interval.upper) {
+        violation = b_or(violation, windowed_response(p, alpha, hold, goal, r.interval, pendings));
+        continue;
+      }
+      // [a,inf), (a,inf): the youngest open request implies every older one
+      // (a later answer is late enough for all of them, and `hold` held since
+      // the older ones), so one clock reset at every request is exact.
+      youngest_request = true;
+      std::string pend = p.new_state();
+      std::string x = p.new_clock();
+      BE vp = b_var(pend);
+      BE discharge = p.temp(b_and(b_and(vp, goal), p.lower_ok(x, r.interval)), "d");
+      violation = b_or(violation, p.temp(b_and(b_and(vp, b_not(discharge)), b_not(hold)), "f"));
+      BE request = p.temp(b_not(alpha));
+      p.add_reset(x, request);
+      p.updates.emplace_back(pend, p.temp(b_or(b_and(vp, b_not(discharge)), request)));
+      pendings.push_back(pend);
+      continue;
+    }
     std::string pend = p.new_state();
     std::string x = p.new_clock();
     BE vp = b_var(pend);
@@ -681,12 +784,17 @@ Observer build(const Constraint& c, int turn, int turn_count, const ObserverOpti
     pendings.push_back(pend);
   }
   BE viol = p.temp(violation, "bad");
+  BE ovf = p.temp(p.overflow, "ovf");
 
   // rows
   if (uses_past_operator(*c.formula)) o.fragment_rows.push_back("past formula under G");
   if (ob.pastified) o.fragment_rows.push_back("bounded future under G, pastified");
   if (ob.timed_top) o.fragment_rows.push_back("timed G/F at the top level (clock since position 0)");
   if (!ob.responses.empty()) o.fragment_rows.push_back("bounded response (one clock per response)");
+  if (youngest_request) o.fragment_rows.push_back("delayed response [a,inf) under G (youngest request)");
+  if (p.windowed)
+    o.fragment_rows.push_back("bounded obligations (" + std::to_string(p.obligations) +
+                              " slots, one clock each; overflow counts as a violation)");
   if (o.fragment_rows.empty()) o.fragment_rows.push_back("invariant G of a state formula");
 
   // declarations
@@ -702,6 +810,11 @@ Observer build(const Constraint& c, int turn, int turn_count, const ObserverOpti
   if (!pendings.empty()) {
     o.pending_variable = prefix + c.name + "_pending";
     o.global_declarations += "bool " + o.pending_variable + " = false;\n";
+  }
+  if (p.windowed) {
+    o.obligation_slots = p.obligations;
+    o.overflow_variable = prefix + c.name + "_overflow";
+    o.global_declarations += "bool " + o.overflow_variable + " = false;\n";
   }
 
   TemplateBuilder tb;
@@ -720,6 +833,13 @@ Observer build(const Constraint& c, int turn, int turn_count, const ObserverOpti
   tb.edge(idle, wait, "", recv, "");
   tb.edge(bad, bad_wait, "", recv, "");
   tb.edge(bad_wait, bad, my_turn, "", pass);
+  std::string overflow;
+  if (p.windowed) {  // a sink like bad, told apart by its own variable
+    overflow = tb.location("overflow", false);
+    std::string overflow_wait = tb.location("overflow_step", true);
+    tb.edge(overflow, overflow_wait, "", recv, "");
+    tb.edge(overflow_wait, overflow, my_turn, "", pass);
+  }
 
   // values and state updates (executed on the edge that evaluates the position)
   std::vector<std::string> assigns;
@@ -735,6 +855,12 @@ Observer build(const Constraint& c, int turn, int turn_count, const ObserverOpti
   std::vector<std::string> to_bad = {o.violated_variable + " = true"};
   to_bad.insert(to_bad.end(), tidy.begin(), tidy.end());
   to_bad.push_back(pass);
+  // Overflow also sets `violated`: whoever reads only that treats it as a violation.
+  std::vector<std::string> to_overflow = {o.violated_variable + " = true"};
+  if (p.windowed) to_overflow.push_back(o.overflow_variable + " = true");
+  to_overflow.insert(to_overflow.end(), tidy.begin(), tidy.end());
+  to_overflow.push_back(pass);
+  auto is_false = [](const BE& e) { return e->kind == BoolExpr::constant && !e->value; };
   std::vector<std::string> last;
   for (const auto& clk : p.step_resets) last.push_back(clk + " = 0");
   if (p.uses_first) last.push_back(prefix + "first = false");
@@ -769,9 +895,12 @@ Observer build(const Constraint& c, int turn, int turn_count, const ObserverOpti
         return models::join(g, " && ");
       };
       const BE violation_here = substitute(viol, env);
-      if (!(violation_here->kind == BoolExpr::constant && !violation_here->value))
+      if (!is_false(violation_here))
         tb.edge(wait, bad, with(violation_here), "", models::join(concat(update, to_bad), ",\n"));
-      const BE fine = b_not(violation_here);
+      const BE overflow_here = b_and(b_not(violation_here), substitute(ovf, env));
+      if (!is_false(overflow_here))
+        tb.edge(wait, overflow, with(overflow_here), "", models::join(concat(update, to_overflow), ",\n"));
+      const BE fine = b_and(b_not(violation_here), b_not(substitute(ovf, env)));
       if (fine->kind == BoolExpr::constant && !fine->value) continue;
       for (std::size_t r = 0; r < (std::size_t{1} << p.conditional_resets.size()); ++r) {
         BE condition = fine;
@@ -811,11 +940,13 @@ Observer build(const Constraint& c, int turn, int turn_count, const ObserverOpti
   std::string check = tb.location("check", true);
   tb.edge(cur, check, guard.empty() ? "" : guard, "", models::join(assigns, ",\n"));
   // verdict
-  std::string vname = viol->kind == BoolExpr::variable ? viol->text : render(viol);
-  if (!(viol->kind == BoolExpr::constant && !viol->value))
-    tb.edge(check, bad, vname, "", models::join(to_bad, ", "));
+  auto guard_of = [](const BE& e) { return e->kind == BoolExpr::constant && e->value ? "" : render(e); };
+  if (!is_false(viol)) tb.edge(check, bad, guard_of(viol), "", models::join(to_bad, ", "));
+  const BE overflow_here = b_and(b_not(viol), ovf);
+  if (!is_false(overflow_here))
+    tb.edge(check, overflow, guard_of(overflow_here), "", models::join(to_overflow, ", "));
   cur = check;
-  guard = viol->kind == BoolExpr::constant ? (viol->value ? "false" : "") : "!" + vname;
+  guard = guard_of(b_and(b_not(viol), b_not(ovf)));
   for (std::size_t i = 0; i < p.conditional_resets.size(); ++i) {
     const auto& [clk, cond] = p.conditional_resets[i];
     std::string next = tb.location("reset" + std::to_string(i + 1), true);
@@ -879,6 +1010,13 @@ std::string ObserverSet::declarations() const {
 std::string ObserverSet::error_predicate() const {
   std::string s;
   for (const Observer& o : observers) s += (s.empty() ? "" : " || ") + o.violated_variable;
+  return s.empty() ? "false" : s;
+}
+
+std::string ObserverSet::overflow_predicate() const {
+  std::string s;
+  for (const Observer& o : observers)
+    if (!o.overflow_variable.empty()) s += (s.empty() ? "" : " || ") + o.overflow_variable;
   return s.empty() ? "false" : s;
 }
 

@@ -30,10 +30,10 @@ TEST(CliMtl, CarrierBotReportsEachObserver) {
 
 TEST(CliMtl, OutsideTheFragmentIsBadInput) {
   std::string f = std::string(::testing::TempDir()) + "mtl_cli_bad.mtl";
-  std::ofstream(f) << "ok: G p\nbad: G (p -> F[2,5] q)\n";
+  std::ofstream(f) << "ok: G p\nbad: G (p -> F[0,3] G[0,2] q)\n";
   auto r = run_gotiga("mtl '" + f + "'");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("mtl_cli_bad.mtl:2:14: error: constraint 'bad' is outside the observable fragment"),
+  EXPECT_NE(r.err.find("mtl_cli_bad.mtl:2:21: error: constraint 'bad' is outside the observable fragment"),
             std::string::npos)
       << r.err;
   std::remove(f.c_str());

@@ -18,8 +18,30 @@ class Generator {
   int pick(int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng_); }
   std::string num(int lo, int hi) { return std::to_string(std::uniform_int_distribution<int>(lo, hi)(rng_)); }
 
+  // With `windows`, half of the intervals under G and of the past ones are
+  // windows that exclude 0 (bounded obligations: [1,2], (0,3], [2,inf), ...).
+  bool windows = false;
+  std::string window_interval() {
+    int a = std::stoi(num(0, 2));
+    int b = a + std::stoi(num(0, 2));
+    switch (pick(6)) {
+      case 0:
+        return std::string("(") + std::to_string(a) + "," + std::to_string(b + 1) + "]";
+      case 1:
+        return std::string("(") + std::to_string(a) + "," + std::to_string(b + 1) + ")";
+      case 2:
+        return std::string("[") + std::to_string(a + 1) + "," + std::to_string(b + 2) + ")";
+      case 3:
+        return pick(2) ? std::string("[") + std::to_string(a + 1) + ",inf)"
+                       : std::string(">") + std::to_string(a);
+      default:
+        return std::string("[") + std::to_string(a + 1) + "," + std::to_string(b + 1) + "]";
+    }
+  }
+
   // Intervals starting at 0 (allowed under G for F/U and for past O/H/S).
   std::string zero_interval() {
+    if (windows && pick(2)) return window_interval();
     switch (pick(6)) {
       case 0:
         return "";
@@ -36,6 +58,7 @@ class Generator {
     }
   }
   std::string past_interval() {
+    if (windows && pick(3) == 0) return window_interval();
     switch (pick(5)) {
       case 0:
         return zero_interval();

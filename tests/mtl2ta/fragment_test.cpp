@@ -11,24 +11,30 @@ namespace {
 
 using ::testing::HasSubstr;
 
-TEST(Fragment, BoundedEventuallyWithPositiveLowerBoundUnderG) {
-  std::string e = rejection_of("G (p -> F[2,5] q)");
-  EXPECT_THAT(e, HasSubstr("F[2,5] q"));
-  EXPECT_THAT(e, HasSubstr("lower bound > 0 is not determinisable in general"));
+TEST(Fragment, WindowsWithPositiveLowerBoundUnderGUseObligationSlots) {
+  // Not determinisable with one clock: compiled with K slots and an overflow location.
+  for (const char* f :
+       {"G (p -> F[2,5] q)", "G (p -> G[2,5] q)", "G (p -> !F[1,3] q)", "G (p -> (q U(1,3] r))",
+        "G (p -> O[2,5] q)", "G H(1,3] q", "G (p S[1,2] q)", "G (p -> F[1,3] (q S r))"}) {
+    std::string error;
+    Observer o = observer_of(ground_constraint(f), &error);
+    ASSERT_TRUE(error.empty()) << f << ": " << error;
+    EXPECT_EQ(o.obligation_slots, ObserverOptions::default_obligations) << f;
+    EXPECT_EQ(o.overflow_variable, "obs_c_overflow") << f;
+    EXPECT_THAT(o.global_declarations, HasSubstr("bool obs_c_overflow = false;")) << f;
+    EXPECT_THAT(o.fragment_rows.back(), HasSubstr("bounded obligations (2 slots")) << f;
+  }
 }
 
-TEST(Fragment, BoundedGloballyWithPositiveLowerBoundUnderG) {
-  std::string e = rejection_of("G (p -> G[2,5] q)");
-  EXPECT_THAT(e, HasSubstr("G[2,5] q"));
-  EXPECT_THAT(e, HasSubstr("not determinisable"));
-  // Same through negation: !F[a,b] under G.
-  EXPECT_THAT(rejection_of("G (p -> !F[1,3] q)"), HasSubstr("G[1,3] !q"));
-}
-
-TEST(Fragment, PastWindowNotStartingAtZero) {
-  EXPECT_THAT(rejection_of("G (p -> O[2,5] q)"), HasSubstr("O[2,5] is not determinisable with one clock"));
-  EXPECT_THAT(rejection_of("G H(1,3] q"), HasSubstr("H(1,3]"));
-  EXPECT_THAT(rejection_of("G (p S[1,2] q)"), HasSubstr("S[1,2]"));
+TEST(Fragment, DelayedResponseWithoutUpperBoundNeedsOneClock) {
+  // [a,inf) under G: the youngest request implies the older ones; exact, no overflow.
+  for (const char* f : {"G (p -> F[2,inf) q)", "G (p -> (q U>1 r))"}) {
+    std::string error;
+    Observer o = observer_of(ground_constraint(f), &error);
+    ASSERT_TRUE(error.empty()) << f << ": " << error;
+    EXPECT_TRUE(o.overflow_variable.empty()) << f;
+    EXPECT_EQ(o.clocks, 1) << f;
+  }
 }
 
 TEST(Fragment, NestedFutureInsideEventually) {

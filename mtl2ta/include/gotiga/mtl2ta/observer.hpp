@@ -41,13 +41,22 @@ struct Observer {
   std::vector<std::string> fragment_rows;  // which rows of the fragment the constraint uses
   int turn = 1;                            // its index in the protocol (1-based)
   int clocks = 0;
-  std::int64_t max_constant = 0;     // largest constant in its clock guards
-  std::string violated_variable;     // global bool: set when the constraint is violated
+  std::int64_t max_constant = 0;  // largest constant in its clock guards
+  // global bool: set when the constraint is violated, and also on overflow
+  // (so that every reader of it treats an overflow as a violation)
+  std::string violated_variable;
   std::string pending_variable;      // global bool: an obligation is open (empty: never)
-  std::string bad_location = "bad";  // the error location (a sink), same meaning as violated_variable
-  std::string global_declarations;   // its own globals (violated/pending)
-  models::Template automaton;        // positions left empty; ids unique document-wide
-  std::vector<Atom> atoms;           // the atoms its guards read
+  std::string bad_location = "bad";  // the error location (a sink): a real violation
+  // Bounded obligations (docs/observers.md): a window operator that needed
+  // one slot more than `obligation_slots` has. Then the observer is in the
+  // sink `overflow_location` and both `overflow_variable` and
+  // `violated_variable` are set. Empty / 0: the observer cannot overflow.
+  std::string overflow_variable;
+  std::string overflow_location = "overflow";
+  int obligation_slots = 0;
+  std::string global_declarations;  // its own globals (violated/pending)
+  models::Template automaton;       // positions left empty; ids unique document-wide
+  std::vector<Atom> atoms;          // the atoms its guards read
 
   [[nodiscard]] std::size_t location_count() const { return automaton.locations.size(); }
   [[nodiscard]] std::size_t edge_count() const { return automaton.edges.size(); }
@@ -61,6 +70,9 @@ struct ObserverSet {
   [[nodiscard]] std::string declarations() const;
   // "some constraint is violated": `obs_a_violated || obs_b_violated` ("false" if none).
   [[nodiscard]] std::string error_predicate() const;
+  // "some observer has overflowed": `obs_a_overflow || ...` ("false" if none can).
+  // error_predicate() includes it (an overflow sets the violated variable too).
+  [[nodiscard]] std::string overflow_predicate() const;
   // "observers are up to date and nothing is pending": `obs_turn == 0 && !obs_a_pending ...`.
   // The synthesis goal is `program_final && settled_predicate()`.
   [[nodiscard]] std::string settled_predicate() const;
@@ -87,6 +99,11 @@ struct ObserverOptions {
   // complementary guards of the evaluation edge, like the observer's own
   // clock comparisons; other uses of a clock in an atom are rejected.
   std::set<std::string> plant_clocks;
+  // Slots (pending requests or remembered positions, one clock each) of every
+  // window operator that is not determinisable with one clock: F/U/G[a,b]
+  // under G and O/H/S[a,b], with a > 0 (or an open lower end) and b finite.
+  int obligations = default_obligations;
+  static constexpr int default_obligations = 2;
 };
 
 // Compiles ground constraints (grounding.hpp). A constraint outside the
