@@ -27,6 +27,7 @@
 #include "gotiga/models/text.hpp"
 #include "gotiga/solver/game/solve_query.hpp"
 #include "gotiga/solver/game/strategy.hpp"
+#include "gotiga/synthesis/exactness.hpp"
 #include "gotiga/synthesis/recheck.hpp"
 #include "gotiga/synthesis/strategy.hpp"
 
@@ -182,6 +183,16 @@ int run_synth(const po::variables_map& vm) {
       write_dot((dir / "strategy.dot").string(), synthesis::strategy_dot(*graph, g, *strategy), png, written);
     }
   }
+  std::optional<synthesis::Exactness> exactness;
+  if (limit.empty()) exactness = synthesis::decide_exactness(g, result.winning, options.solver.max_states);
+  const bool k_given = !vm["obligations"].defaulted();
+  // What to tell the user about K when a lost verdict may be due to it.
+  const std::string raise_k =
+      exactness && !result.winning && exactness->status != synthesis::Exactness::Status::exact
+          ? "the verdict 'no controller' is not final: raise K with --obligations " +
+                std::to_string(2 * exactness->obligations) +
+                " (K = " + std::to_string(exactness->obligations) + (k_given ? "" : ", the default") + ")"
+          : "";
   const double total_seconds = models::seconds_since(total_start);
   // A controller that fails its re-verification is a bug of gotiga's, never
   // a verdict (exit 3); one that cannot be encoded exactly is refused (exit 2,
@@ -234,6 +245,15 @@ int run_synth(const po::variables_map& vm) {
       << "},\n  \"peak_memory_kib\": " << peak_memory_kib() << ",\n  \"written\": [";
     for (std::size_t i = 0; i < written.size(); ++i) j << (i ? ", " : "") << models::json_quoted(written[i]);
     j << "]";
+    if (exactness)
+      j << ",\n  \"exactness\": {\"status\": " << models::json_quoted(exactness->status_name())
+        << ", \"summary\": " << models::json_quoted(exactness->summary())
+        << ", \"obligations\": " << exactness->obligations
+        << ", \"obligations_default\": " << (k_given ? "false" : "true")
+        << ", \"bounded_obligations\": " << (exactness->has_slots ? "true" : "false")
+        << ", \"reason\": " << models::json_quoted(exactness->reason)
+        << ", \"verdict_final\": " << (raise_k.empty() ? "true" : "false")
+        << (raise_k.empty() ? "" : ", \"advice\": " + models::json_quoted(raise_k)) << "}";
     if (!controller_report.json.empty()) j << ",\n  \"recheck\": " << controller_report.json;
     if (strategy && strategy_format == "json") j << ",\n  \"strategy\": " << strategy_output;
     j << ",\n  \"exit_code\": " << code << "\n}\n";
@@ -257,6 +277,11 @@ int run_synth(const po::variables_map& vm) {
   else
     out << (result.winning ? "Property is satisfied: a controller exists.\n"
                            : "Property is NOT satisfied: no controller can guarantee the objective.\n");
+  if (exactness && exactness->has_slots)
+    out << "exactness   " << exactness->summary() << ": " << exactness->reason
+        << " (obligations per window operator: K = " << exactness->obligations
+        << (k_given ? "" : ", the default") << ")\n";
+  if (!raise_k.empty()) out << "            " << raise_k << "\n";
   char timing[160];
   std::snprintf(timing, sizeof timing,
                 "time        %.3f s (unfold %.3f, compose %.3f, solve %.3f), peak memory %ld KiB\n",
@@ -290,7 +315,7 @@ const CommandRegistrar registrar{Command{
     "synth", "synthesise a controller: Golog program + platform TA + MTL constraints (the main job)",
     "gotiga synth [--program P.golog] --platform R.xml [--platform R2.xml ...] [--constraints C.mtl] "
     "[--goal PRED] [-o GAME.xml] [--controller CTRL.xml] [--recheck] [--strategy text|json|dot] [--dot DIR] "
-    "[--json]",
+    "[--obligations K] [--json]",
     [](po::options_description& options, po::positional_options_description&) {
       options.add_options()("program", po::value<std::string>(), "the Golog program (.golog)")(
           "platform", po::value<std::vector<std::string>>()->composing(),
@@ -315,6 +340,9 @@ const CommandRegistrar registrar{Command{
           "write program, platform, observers and strategy as Graphviz files into this directory (PNG too "
           "when Graphviz is installed)")("algorithm", po::value<std::string>()->default_value("otf"),
                                          "otf (on-the-fly) or backward (naive fixed point)")(
+          "obligations", po::value<int>()->default_value(mtl2ta::ObserverOptions::default_obligations),
+          "K: pending obligations (or remembered positions) per window operator such as F[1,2] under G or "
+          "O[2,5] (docs/observers.md); needing more is an overflow, which counts as a violation")(
           "max-states", po::value<std::size_t>()->default_value(0),
           "stop with exit 3 beyond this many symbolic states (0: no limit)")(
           "max-successors", max_successors_value(), max_successors_help)(

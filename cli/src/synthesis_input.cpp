@@ -17,6 +17,12 @@ synthesis::Inputs synthesis_inputs(const po::variables_map& vm) {
       throw models::InputError({}, "--max-locations must be positive, got " + std::to_string(cap));
     in.max_program_locations = static_cast<std::size_t>(cap);
   }
+  if (vm.count("obligations")) {
+    const int k = vm["obligations"].as<int>();
+    if (k < 1 || k > 64)
+      throw models::InputError({}, "--obligations must be between 1 and 64, got " + std::to_string(k));
+    in.obligations = k;
+  }
   if (in.program_file.empty() && in.platform_files.empty())
     throw models::InputError({}, "nothing to synthesise: give --program, --platform or both");
   if (!in.program_file.empty() && !in.goal.empty())

@@ -537,6 +537,7 @@ Game build_game(const Inputs& inputs, models::Diagnostics& diagnostics) {
         if (alone.clocks[c].process < 0)
           game->observer_options.plant_clocks.insert(base_name(alone.clocks[c].name));
     }
+    game->observer_options.obligations = inputs.obligations;
     if (!local.has_errors())
       game->observers = mtl2ta::compile_observers(game->constraints, local, game->observer_options);
     local.throw_if_errors();

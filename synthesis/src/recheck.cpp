@@ -52,6 +52,9 @@ game::ClosedLoop closed_loop_with_fresh_observers(const Game& g, const game::Clo
     query.formula = "A[] !(" + violated + ")";
     query.meaning = "constraints (fresh observers): no run violates a constraint";
   }
+  // Fresh observers have the game's slots; an overflow sets their violated
+  // variable, so it fails the re-check instead of passing it.
+  if (fresh.overflow_predicate() != "false") query.meaning += " (an observer overflow counts as a violation)";
   check.queries = {query};
   check.network.queries.clear();
   models::Query q;

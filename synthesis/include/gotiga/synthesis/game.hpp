@@ -30,6 +30,8 @@ struct Inputs {
   // What the goal's positions are reported in ("--goal:1:7" on the command line).
   std::string goal_origin = "<goal>";
   std::size_t max_program_locations = 1'000'000;
+  // Slots of every bounded-obligation observer (mtl2ta::ObserverOptions::obligations).
+  int obligations = mtl2ta::ObserverOptions::default_obligations;
   // Replaces the objective derived from the inputs (tests: the controller's
   // independent re-check must catch a deliberately wrong one). Empty: derived.
   std::string objective_override;
