@@ -31,6 +31,7 @@
 #include "gotiga/report/synthesis_strategy.hpp"
 #include "gotiga/solver/game/solve_query.hpp"
 #include "gotiga/solver/game/strategy.hpp"
+#include "gotiga/synthesis/exactness.hpp"
 #include "gotiga/synthesis/recheck.hpp"
 #include "gotiga/synthesis/strategy.hpp"
 
@@ -168,6 +169,23 @@ int run_synth(const po::variables_map& vm) {
       write_dot((dir / "strategy.dot").string(), report::strategy_dot(*graph, g, *strategy), png, written);
     }
   }
+  std::optional<synthesis::Exactness> exactness;
+  if (limit.empty()) exactness = synthesis::decide_exactness(g, result.winning, options.solver.max_states);
+  const bool k_given = !vm["obligations"].defaulted();
+  // What to tell the user about K when a lost verdict may be due to it.
+  const std::string raise_k =
+      exactness && !result.winning && exactness->status != synthesis::Exactness::Status::exact
+          ? "the verdict 'no controller' is not final: raise K with --obligations " +
+                std::to_string(2 * exactness->obligations) +
+                " (K = " + std::to_string(exactness->obligations) + (k_given ? "" : ", the default") + ")"
+          : "";
+  // A loss that more obligations might turn into a win is no verdict: like a
+  // state limit, it is undecided (exit 3), and the message names the flag.
+  if (!raise_k.empty())
+    limit = "no controller with K = " + std::to_string(exactness->obligations) +
+            " obligations per window operator, but some play needs more, so a controller may exist: raise K "
+            "with --obligations " +
+            std::to_string(2 * exactness->obligations);
   const double total_seconds = models::seconds_since(total_start);
   // A controller that fails its re-verification is a bug of gotiga's, never
   // a verdict (exit 3); one that cannot be encoded exactly is refused (exit 2,
@@ -191,7 +209,10 @@ int run_synth(const po::variables_map& vm) {
                               controller_report,
                               strategy ? strategy_format : "",
                               strategy_output,
-                              omitted};
+                              omitted,
+                              exactness ? &*exactness : nullptr,
+                              !k_given,
+                              raise_k};
   if (json) {
     std::cout << report::synth_json(summary, code);
     return code;
@@ -209,7 +230,7 @@ const CommandRegistrar registrar{Command{
     "synth", "synthesise a controller: Golog program + platform TA + MTL constraints (the main job)",
     "gotiga synth [--program P.golog] --platform R.xml [--platform R2.xml ...] [--constraints C.mtl] "
     "[--goal PRED] [-o GAME.xml] [--controller CTRL.xml] [--recheck] [--strategy text|json|dot] [--dot DIR] "
-    "[--json]",
+    "[--obligations K] [--json]",
     [](po::options_description& options, po::positional_options_description&) {
       options.add_options()("program", po::value<std::string>(), "the Golog program (.golog)")(
           "platform", po::value<std::vector<std::string>>()->composing(),
@@ -234,6 +255,9 @@ const CommandRegistrar registrar{Command{
           "write program, platform, observers and strategy as Graphviz files into this directory (PNG too "
           "when Graphviz is installed)")("algorithm", po::value<std::string>()->default_value("otf"),
                                          "otf (on-the-fly) or backward (naive fixed point)")(
+          "obligations", po::value<int>()->default_value(mtl2ta::ObserverOptions::default_obligations),
+          "K: pending obligations (or remembered positions) per window operator such as F[1,2] under G or "
+          "O[2,5] (docs/observers.md); needing more is an overflow, which counts as a violation")(
           "max-states", po::value<std::size_t>()->default_value(0),
           "stop with exit 3 beyond this many symbolic states (0: no limit)")(
           "max-successors", max_successors_value(), max_successors_help)(

@@ -56,6 +56,14 @@ std::string synth_json(const SynthReport& report, int exit_code) {
   for (std::size_t i = 0; i < report.written.size(); ++i)
     j << (i ? ", " : "") << models::json_quoted(report.written[i]);
   j << "]";
+  if (const synthesis::Exactness* e = report.exactness)
+    j << ",\n  \"exactness\": {\"status\": " << models::json_quoted(e->status_name())
+      << ", \"summary\": " << models::json_quoted(e->summary()) << ", \"obligations\": " << e->obligations
+      << ", \"obligations_default\": " << (report.obligations_default ? "true" : "false")
+      << ", \"bounded_obligations\": " << (e->has_slots ? "true" : "false")
+      << ", \"reason\": " << models::json_quoted(e->reason)
+      << ", \"verdict_final\": " << (report.advice.empty() ? "true" : "false")
+      << (report.advice.empty() ? "" : ", \"advice\": " + models::json_quoted(report.advice)) << "}";
   if (!report.controller.json.empty()) j << ",\n  \"recheck\": " << report.controller.json;
   if (report.strategy_format == "json") j << ",\n  \"strategy\": " << report.strategy;
   j << ",\n  \"exit_code\": " << exit_code << "\n}\n";
@@ -83,6 +91,11 @@ SynthText synth_text(const SynthReport& report) {
   else
     out << (report.winning ? "Property is satisfied: a controller exists.\n"
                            : "Property is NOT satisfied: no controller can guarantee the objective.\n");
+  if (const synthesis::Exactness* e = report.exactness; e && e->has_slots)
+    out << "exactness   " << e->summary() << ": " << e->reason
+        << " (obligations per window operator: K = " << e->obligations
+        << (report.obligations_default ? ", the default" : "") << ")\n";
+  if (!report.advice.empty() && limit.empty()) out << "            " << report.advice << "\n";
   char timing[160];
   std::snprintf(timing, sizeof timing,
                 "time        %.3f s (unfold %.3f, compose %.3f, solve %.3f), peak memory %ld KiB\n",

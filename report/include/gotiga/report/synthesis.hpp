@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "gotiga/report/controller.hpp"
+#include "gotiga/synthesis/exactness.hpp"
 #include "gotiga/synthesis/game.hpp"
 
 namespace gotiga::report {
@@ -25,6 +26,10 @@ struct SynthReport {
   std::string strategy_format;  // "", "text", "json" or "dot"
   const std::string& strategy;  // the strategy in that format
   std::size_t omitted = 0;      // text: states the strategy leaves out
+  // Bounded-obligation observers: whether the verdict is exact (null: not decided).
+  const synthesis::Exactness* exactness = nullptr;
+  bool obligations_default = true;  // K was not given
+  std::string advice;               // non-empty: the verdict is not final, how to make it so
 };
 
 std::string synth_json(const SynthReport& report, int exit_code);
