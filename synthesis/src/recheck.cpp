@@ -1,10 +1,39 @@
 #include "gotiga/synthesis/recheck.hpp"
 
+#include "gotiga/models/label_edit.hpp"
+#include "gotiga/models/text.hpp"
 #include "gotiga/mtl2ta/composition.hpp"
 
 namespace gotiga::synthesis {
 
 namespace game = solver::game;
+
+namespace {
+
+// Both observer sets observe each plant step in zero time, through committed
+// locations, and read only the plant's state and their own, so the order in
+// which they run does not change what either computes. Left free, the model
+// checker explores every interleaving of the two evaluations (for six
+// constraints on TACoS's robot with camera, 17 times the states of the
+// closed loop alone). The game's observers therefore wait until the fresh
+// ones are done (`chk_turn == 0`): every edge of theirs that does not receive
+// the step, and the second half of every step the game's composition split.
+// The fresh observers themselves are left as compiled, so their verdicts do
+// not depend on the game's observers; and a fresh evaluation that blocked
+// would block the plant without this order too.
+void sequence_after_fresh_observers(models::Network& network, const Game& g, const std::string& fresh_turn) {
+  const std::string done = fresh_turn + " == 0";
+  for (std::size_t t = 0; t < g.template_origins().size(); ++t) {
+    if (g.template_origins()[t] != TemplateOrigin::observer) continue;
+    for (models::Edge& e : network.templates[t].edges)
+      if (models::trimmed(e.synchronisation.text).empty()) models::conjoin_guard(e.guard, done);
+  }
+  for (const mtl2ta::SplitLocation& s : g.composition().split_locations)
+    for (models::Edge& e : network.templates[s.template_index].edges)
+      if (e.source == s.location) models::conjoin_guard(e.guard, done);
+}
+
+}  // namespace
 
 game::ClosedLoop closed_loop_with_fresh_observers(const Game& g, const game::ClosedLoop& loop) {
   // build_controller keeps the game's templates in their order and appends
@@ -36,6 +65,8 @@ game::ClosedLoop closed_loop_with_fresh_observers(const Game& g, const game::Clo
       if (d.severity == models::Severity::error && first.empty()) first = d.format();
     throw game::ControllerRefused("the fresh observers do not compose with the closed loop: " + first);
   }
+
+  sequence_after_fresh_observers(check.network, g, fresh.names.turn_variable());
 
   const bool constraints = !fresh.observers.empty();
   const std::string violated = fresh.error_predicate();

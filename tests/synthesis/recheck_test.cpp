@@ -128,13 +128,45 @@ TEST(SynthRecheck, FreshObserversAreASecondEncodingOfThePlantOnly) {
     const bool plant =
         s.game->template_origins().size() > t && (s.game->template_origins()[t] == TemplateOrigin::program ||
                                                   s.game->template_origins()[t] == TemplateOrigin::platform);
-    bool guarded = false;
-    for (const auto& e : templates[t].edges)
-      guarded = guarded || e.guard.text.find("chk_turn") != std::string::npos;
-    EXPECT_EQ(guarded, plant) << templates[t].name.text;
+    const bool observer =
+        s.game->template_origins().size() > t && s.game->template_origins()[t] == TemplateOrigin::observer;
+    bool guarded = false, waits = false;
+    for (const auto& e : templates[t].edges) {
+      guarded = guarded || e.guard.text.find("chk_turn == 0") != std::string::npos;
+      waits = waits || e.guard.text.find("chk_turn") != std::string::npos;
+    }
+    // The plant is instrumented; the game's observers only wait for the
+    // fresh ones; the controller is left alone.
+    EXPECT_EQ(guarded, plant || observer) << templates[t].name.text;
+    EXPECT_EQ(waits, plant || observer) << templates[t].name.text;
   }
   ASSERT_EQ(check.queries.size(), 1u);
   EXPECT_EQ(check.queries[0].formula, "A<> (program_final && chk_turn == 0 && !(chk_keep_violated))");
+  EXPECT_TRUE(game::recheck(check).passed());
+}
+
+// The two observer sets observe each step one after the other (the fresh
+// ones first), not interleaved: interleaving them multiplied the closed
+// loop's states (TACoS's robot with camera: 1.7 million instead of 0.34).
+// obs_turn == 2 means the game's first observer has evaluated the position.
+TEST(SynthRecheck, FreshObserversRunBeforeTheGamesObservers) {
+  Inputs in;
+  in.program_file = examples + "carrier-bot/program.golog";
+  in.platform_files = {examples + "carrier-bot/arm.xml"};
+  in.constraints_file = examples + "carrier-bot/constraints.mtl";
+  const Solved s = solve(in);
+  ASSERT_TRUE(s.loop);
+  ASSERT_EQ(s.game->observers().observers.size(), 2u);
+  game::ClosedLoop check = closed_loop_with_fresh_observers(*s.game, *s.loop);
+  ASSERT_EQ(check.queries.size(), 1u);
+  const game::RecheckQuery verdicts = check.queries[0];
+  game::RecheckQuery sequenced;
+  sequenced.formula = "A[] !(chk_turn != 0 && obs_turn == 2)";
+  check.queries = {sequenced};
+  const game::RecheckResult r = game::recheck(check);
+  EXPECT_TRUE(r.passed()) << r.reason << "\n" << r.trace;
+  // Still a maximal run through every observer: the verdict query holds.
+  check.queries = {verdicts};
   EXPECT_TRUE(game::recheck(check).passed());
 }
 

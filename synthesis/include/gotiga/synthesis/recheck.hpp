@@ -6,7 +6,8 @@
 // the same constraints is compiled with other names (prefix `chk_`) and the
 // other observer shape (the chain of committed locations), composed onto the
 // plant's templates only (the program and the platforms, not the game's
-// observers nor the controller), and the model checker checks one query
+// observers nor the controller; the game's observers only wait until the
+// fresh ones have judged a position), and the model checker checks one query
 // derived from the semantics, not from the objective's text:
 //   with a program:  A<> (program_final && settled && !(violated))
 //   with a goal P:   A<> ((P) && settled && !(violated))
