@@ -16,6 +16,7 @@
 #include "gotiga/exporters/dot.hpp"
 #include "gotiga/exporters/uppaal_xml.hpp"
 #include "gotiga/golog/checker.hpp"
+#include "gotiga/golog/pta.hpp"
 #include "gotiga/importers/uppaal_xml.hpp"
 #include "gotiga/models/file_io.hpp"
 #include "gotiga/models/language/checked_system.hpp"
@@ -23,6 +24,7 @@
 #include "gotiga/mtl2ta/composition.hpp"
 #include "gotiga/mtl2ta/grounding.hpp"
 #include "gotiga/mtl2ta/observer.hpp"
+#include "gotiga/mtl2ta/observer_file.hpp"
 #include "gotiga/mtl2ta/parser.hpp"
 #include "gotiga/synthesis/vocabulary.hpp"
 
@@ -60,9 +62,11 @@ int run_mtl(const po::variables_map& vm) {
   files.check();
   models::Diagnostics diagnostics;
   mtl2ta::Vocabulary vocabulary;
+  mtl2ta::ObserverFileInputs file_inputs;
   if (vm.count("program")) {
     golog::CheckedProgram program = golog::load_program_file(vm["program"].as<std::string>(), diagnostics);
     vocabulary = synthesis::mtl_vocabulary(*program.theory);
+    file_inputs.program_declarations = golog::pta_global_declarations(*program.theory, false);
   } else {
     spdlog::warn("no --program: Golog atoms cannot be checked; bare names are taken as platform booleans");
   }
@@ -70,9 +74,11 @@ int run_mtl(const po::variables_map& vm) {
   auto constraints = mtl2ta::ground_all(parsed, vocabulary, diagnostics);
   diagnostics.throw_if_errors();
   mtl2ta::ObserverSet set;
+  models::Network platform;
   if (vm.count("platform")) {
     const auto platform_file = vm["platform"].as<std::string>();
-    models::Network platform = importers::read_uppaal_xml_file(platform_file, diagnostics);
+    platform = importers::read_uppaal_xml_file(platform_file, diagnostics);
+    file_inputs.platform = &platform;
     if (!diagnostics.has_errors()) {
       // Atoms comparing the platform's clocks ({x > 3}) become guards of the observers.
       mtl2ta::ObserverOptions observer_options;
@@ -89,7 +95,9 @@ int run_mtl(const po::variables_map& vm) {
   diagnostics.throw_if_errors();
   models::Network network = set.network();
   if (vm.count("output")) {
-    exporters::write_uppaal_xml(vm["output"].as<std::string>(), network, options, diagnostics);
+    const models::Network file = mtl2ta::observer_file(set, constraints, file_inputs, diagnostics);
+    diagnostics.throw_if_errors();
+    exporters::write_uppaal_xml(vm["output"].as<std::string>(), file, options, diagnostics);
     spdlog::info("wrote {}", vm["output"].as<std::string>());
   }
   if (vm.count("dot")) models::write_file_atomically(vm["dot"].as<std::string>(), exporters::to_dot(network));
@@ -142,7 +150,11 @@ const CommandRegistrar registrar{Command{
           "the Golog program whose domains, fluents and actions they name")(
           "platform", po::value<std::string>(),
           "the platform model (UPPAAL XML) whose globals/locations they name")(
-          "output,o", po::value<std::string>(), "write the observers as UPPAAL XML here (atomically)")(
+          "output,o", po::value<std::string>(),
+          "write the observers as UPPAAL XML here (atomically), in a file that loads on its own: with "
+          "--platform the platform composed with the observers, without it the observers; the program's "
+          "names (--program) and the other names the atoms read are declared as open inputs, globals that "
+          "stand for the program and platform (docs/observers.md)")(
           "profile,p", po::value<std::string>()->default_value("uppaal5"),
           "XML profile: uppaal5, uppaal4, tiga017")("dot", po::value<std::string>(),
                                                     "also write the observers as Graphviz dot")(

@@ -48,6 +48,50 @@ TEST(CliMtl, UnknownFluentWithProgramIsBadInput) {
   std::remove(f.c_str());
 }
 
+// What `mtl -o` writes loads on its own: the names the atoms read are
+// declared (open inputs), or the platform is composed with the observers.
+TEST(CliMtl, ObserverFileLoadsOnItsOwn) {
+  const std::string dir = ::testing::TempDir();
+  const std::string c = dir + "mtl_cli_open.mtl", out = dir + "mtl_cli_open.xml";
+  std::ofstream(c) << "a: G (ready -> F[0,3] {level > 2 && mode == M_RUN})\n";
+  auto r = run_gotiga("mtl '" + c + "' -o '" + out + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::string xml = gotiga::testing::slurp(out);
+  EXPECT_NE(xml.find("bool ready;"), std::string::npos) << xml;
+  EXPECT_NE(xml.find("int M_RUN;"), std::string::npos) << xml;
+  auto checked = run_gotiga("check '" + out + "'");
+  EXPECT_EQ(checked.exit_code, 0) << checked.out << checked.err;
+
+  // The program's names are its own declarations.
+  r = run_gotiga("mtl '" + example + "constraints.mtl' --program '" + example + "program.golog' -o '" + out +
+                 "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  xml = gotiga::testing::slurp(out);
+  EXPECT_NE(xml.find("bool Perf_pick[1] = {false};"), std::string::npos) << xml;
+  checked = run_gotiga("check '" + out + "'");
+  EXPECT_EQ(checked.exit_code, 0) << checked.out << checked.err;
+
+  // With the platform: the platform observed by the observers.
+  r = run_gotiga("mtl '" + example + "constraints.mtl' --program '" + example +
+                 "program.golog' --platform '" + example + "arm.xml' -o '" + out + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  checked = run_gotiga("check '" + out + "'");
+  EXPECT_EQ(checked.exit_code, 0) << checked.out << checked.err;
+  EXPECT_NE(gotiga::testing::slurp(out).find("obs_step!"), std::string::npos);
+  std::remove(out.c_str());
+
+  // A location atom cannot be declared without its platform: refused, no file.
+  std::ofstream(c) << "b: G !{Robot.Crash}\n";
+  r = run_gotiga("mtl '" + c + "' -o '" + out + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("mtl_cli_open.mtl:1:7: error: the location atom {Robot.Crash} needs the platform"),
+            std::string::npos)
+      << r.err;
+  std::ifstream written(out);
+  EXPECT_FALSE(written.good());
+  std::remove(c.c_str());
+}
+
 }  // namespace
 
 namespace {
