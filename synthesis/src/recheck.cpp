@@ -66,7 +66,7 @@ game::ClosedLoop closed_loop_with_fresh_observers(const Game& g, const game::Clo
     throw game::ControllerRefused("the fresh observers do not compose with the closed loop: " + first);
   }
 
-  sequence_after_fresh_observers(check.network, g, fresh.names.turn_variable());
+  if (!fresh.observers.empty()) sequence_after_fresh_observers(check.network, g, fresh.names.turn_variable());
 
   const bool constraints = !fresh.observers.empty();
   const std::string violated = fresh.error_predicate();
