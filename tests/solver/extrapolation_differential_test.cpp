@@ -109,7 +109,16 @@ TEST(ExtrapolationDifferential, AnswersAgreeWithExactZones) {
               << (e == solver::Extrapolation::lu_bounds ? "LU" : "M") << (local ? " local" : " global")
               << "\n"
               << xml;
-          if (e == solver::Extrapolation::lu_bounds && local) lu_local_zones += r.statistics.stored;
+          if (e == solver::Extrapolation::lu_bounds && local) {
+            lu_local_zones += r.statistics.stored;
+            // Cached transitions (as the controller's re-check uses them)
+            // change nothing but the time: the same verdict, the same search.
+            o.cache_transitions = true;
+            const auto cached = check(*m, k, o);
+            ASSERT_EQ(verdict_letter(cached), verdict_letter(r)) << m->queries[k].formula << "\n" << xml;
+            ASSERT_EQ(cached.statistics.stored, r.statistics.stored) << m->queries[k].formula;
+            ASSERT_EQ(cached.statistics.explored, r.statistics.explored) << m->queries[k].formula;
+          }
         }
       }
       ++compared;

@@ -55,7 +55,8 @@ CheckResult check_query(const lang::CheckedSystem& system, const lang::CheckedQu
   graph_options.local_bounds = options.local_bounds;
   // E<> and A[] expand each stored zone once; TChecker-sized memory needs the
   // transitions recomputed rather than cached for every discrete state.
-  graph_options.cache_transitions = query.kind != K::E_reach && query.kind != K::A_safety;
+  graph_options.cache_transitions =
+      options.cache_transitions.value_or(query.kind != K::E_reach && query.kind != K::A_safety);
   graph_options.max_successors = options.max_successors;
   CheckResult result;
   if (auto limit = select_limit_exceeded(system, graph_options.max_successors)) {

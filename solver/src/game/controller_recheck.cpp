@@ -346,6 +346,12 @@ RecheckResult recheck(const ClosedLoop& loop, const RecheckOptions& options) {
     CheckOptions check_options;
     check_options.max_states = options.max_states;
     check_options.want_trace = true;
+    // A closed loop's discrete states are expanded with several zones each
+    // (the controller's pieces, the observers' comparisons), and computing
+    // their transitions means evaluating the guards of the controller's
+    // edges and the plant's guarded copies: cached, the fresh observers'
+    // check of TACoS's railroad took 3.7 s instead of 11.9 s.
+    check_options.cache_transitions = true;
     RecheckResult::Check check;
     check.query = loop.queries[k];
     CheckResult r;

@@ -42,6 +42,11 @@ struct CheckOptions {
   // nullopt: LU for E<>/A[] without `deadlock`, max bounds otherwise.
   std::optional<Extrapolation> extrapolation;
   bool local_bounds = true;  // per-location extrapolation bounds (false: global ones)
+  // Keep each discrete state's transitions once computed
+  // (ZoneGraphOptions::cache_transitions). nullopt: kept except for E<> and
+  // A[], which expand each stored zone once and on large models need the
+  // memory more.
+  std::optional<bool> cache_transitions;
 };
 
 enum class Verdict { satisfied, not_satisfied, limit_reached };
