@@ -48,6 +48,8 @@ bool is_query_keyword(std::string_view w) {
 
 std::vector<Token> tokenize(std::string_view text, const SourceLocation& origin, Diagnostics& diagnostics) {
   std::vector<Token> tokens;
+  // Labels average more than four bytes a token; one allocation for most of them.
+  tokens.reserve(text.size() / 4 + 2);
   int line = origin.line > 0 ? origin.line : 1;
   int column = origin.line > 0 && origin.column > 0 ? origin.column : 1;
   std::size_t i = 0;
@@ -163,7 +165,7 @@ std::vector<Token> tokenize(std::string_view text, const SourceLocation& origin,
       std::string_view rest = text.substr(i);
       std::size_t length = 0;
       for (auto p : punctuators)
-        if (rest.substr(0, p.size()) == p) {
+        if (p[0] == c && rest.substr(0, p.size()) == p) {
           length = p.size();
           break;
         }

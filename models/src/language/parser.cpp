@@ -687,6 +687,7 @@ class Parser {
     e->op = kind;
     e->begin = a->begin;
     e->end = b->end;
+    e->operands.reserve(2);  // one allocation, not a second to grow
     e->operands.push_back(std::move(a));
     e->operands.push_back(std::move(b));
     return e;
@@ -764,6 +765,7 @@ class Parser {
         auto e = make(ExprKind::assignment, op);
         e->op = o;
         e->begin = lhs->begin;
+        e->operands.reserve(2);
         e->operands.push_back(std::move(lhs));
         e->operands.push_back(nested([&] { return assignment_expression(); }));
         close(*e);
@@ -778,6 +780,7 @@ class Parser {
       const Token& op = next();
       auto e = make(ExprKind::ternary, op);
       e->begin = c->begin;
+      e->operands.reserve(3);
       e->operands.push_back(std::move(c));
       e->operands.push_back(nested([&] { return assignment_expression(); }));
       expect(":", "':' in the conditional expression");
@@ -805,6 +808,9 @@ class Parser {
         {Operator::multiply, Operator::divide, Operator::modulo}};
     ExprPtr e = unary_expression();
     for (;;) {
+      // Every binary operator of `levels` is a punctuator: skip the table for
+      // the identifiers, numbers and ends that follow most operands.
+      if (peek().kind != TokenKind::punctuator) return e;
       int level = -1;
       Operator kind = Operator::none;
       for (int l = static_cast<int>(levels.size()) - 1; l >= min_level && level < 0; --l)
@@ -855,6 +861,7 @@ class Parser {
         next();
         auto x = make(ExprKind::index, t);
         x->begin = e->begin;
+        x->operands.reserve(2);
         x->operands.push_back(std::move(e));
         x->operands.push_back(nested([&] { return expression(); }));
         expect("]", "']' after the index");

@@ -1,9 +1,12 @@
 // check_network: parse every declaration and label, bind template parameters,
 // build the processes of the system line, and check unused templates too.
 #include <map>
+#include <string_view>
+#include <unordered_map>
 
 #include "gotiga/models/language/lexer.hpp"
 #include "language/compiler.hpp"
+#include "language/relocation.hpp"
 
 namespace gotiga::models::language {
 
@@ -22,6 +25,67 @@ struct TemplateSyntax {
   std::vector<Declaration> declarations;
   std::vector<ExprShared> invariants;  // per location
   std::vector<EdgeSyntax> edges;
+};
+
+// The labels of one template parsed so far, by kind and text: a repeated text
+// gets a copy of the first tree with its own positions instead of a new parse.
+// Only texts whose first parse was clean are reused, so every parse diagnostic
+// is still reported once per label, at that label.
+class LabelParses {
+ public:
+  explicit LabelParses(Diagnostics& diagnostics) : diag_(diagnostics) {}
+
+  ExprShared expression(const Text& label, const TypeNames& type_names) {
+    return reuse_or_parse<ExprShared>(expressions_, label,
+                                      [&] { return parse_expression(label, type_names, diag_); });
+  }
+  std::vector<ExprShared> update(const Text& label, const TypeNames& type_names) {
+    return reuse_or_parse<std::vector<ExprShared>>(updates_, label,
+                                                   [&] { return parse_update(label, type_names, diag_); });
+  }
+
+ private:
+  template <class Syntax>
+  struct First {
+    const Text* label = nullptr;
+    Syntax syntax;
+  };
+
+  static std::optional<ExprShared> moved(const ExprShared& tree, const Text& from, const Text& to) {
+    if (!tree) return ExprShared();
+    ExprPtr copy = relocated(*tree, from.origin, to.origin);
+    if (!copy) return std::nullopt;
+    return ExprShared(std::move(copy));
+  }
+  static std::optional<std::vector<ExprShared>> moved(const std::vector<ExprShared>& trees, const Text& from,
+                                                      const Text& to) {
+    std::vector<ExprShared> copies;
+    copies.reserve(trees.size());
+    for (const ExprShared& tree : trees) {
+      auto copy = moved(tree, from, to);
+      if (!copy) return std::nullopt;
+      copies.push_back(std::move(*copy));
+    }
+    return copies;
+  }
+
+  template <class Syntax, class Parse>
+  Syntax reuse_or_parse(std::unordered_map<std::string_view, First<Syntax>>& firsts, const Text& label,
+                        Parse parse) {
+    auto it = firsts.find(label.text);
+    if (it != firsts.end()) {
+      if (auto copy = moved(it->second.syntax, *it->second.label, label)) return std::move(*copy);
+      return parse();
+    }
+    std::size_t before = diag_.all().size();
+    Syntax syntax = parse();
+    if (diag_.all().size() == before) firsts.emplace(label.text, First<Syntax>{&label, syntax});
+    return syntax;
+  }
+
+  Diagnostics& diag_;
+  std::unordered_map<std::string_view, First<ExprShared>> expressions_;
+  std::unordered_map<std::string_view, First<std::vector<ExprShared>>> updates_;
 };
 
 // A parameter value for one process: either an expression evaluated in
@@ -126,16 +190,17 @@ class SystemBuilder {
         parse_declarations(tm.declarations, DeclarationContext::template_local, ts.type_names, diag_);
     ts.invariants.reserve(tm.locations.size());
     ts.edges.reserve(tm.edges.size());
+    LabelParses parses(diag_);
     for (const Location& l : tm.locations) {
       if (l.name) check_name(*l.name, l.name->text, "location");
-      ts.invariants.push_back(parse_expression(l.invariant, ts.type_names, diag_));
+      ts.invariants.push_back(parses.expression(l.invariant, ts.type_names));
     }
     for (const Edge& e : tm.edges) {
       EdgeSyntax es;
       es.select = parse_select(e.select, ts.type_names, diag_);
-      es.guard = parse_expression(e.guard, ts.type_names, diag_);
+      es.guard = parses.expression(e.guard, ts.type_names);
       es.sync = parse_sync(e.synchronisation, ts.type_names, diag_);
-      es.update = parse_update(e.assignment, ts.type_names, diag_);
+      es.update = parses.update(e.assignment, ts.type_names);
       ts.edges.push_back(std::move(es));
     }
   }
