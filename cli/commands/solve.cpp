@@ -9,7 +9,6 @@
 #include <chrono>
 #include <ctime>
 #include <iostream>
-#include <sstream>
 
 #include "gotiga/cli/command.hpp"
 #include "gotiga/cli/controller_report.hpp"
@@ -20,7 +19,9 @@
 #include "gotiga/cli/model_input.hpp"
 #include "gotiga/exporters/uppaal_xml.hpp"
 #include "gotiga/models/text.hpp"
+#include "gotiga/report/query_answer.hpp"
 #include "gotiga/report/strategy.hpp"
+#include "gotiga/report/verification.hpp"
 #include "gotiga/solver/checker/model_checker.hpp"
 #include "gotiga/solver/game/controller.hpp"
 #include "gotiga/solver/game/solve_query.hpp"
@@ -32,20 +33,7 @@ namespace {
 namespace lang = models::language;
 namespace game = solver::game;
 
-struct Answer {
-  const lang::CheckedQuery* query = nullptr;
-  std::string status;  // satisfied, not_satisfied, refused, limit
-  std::string message;
-  std::string error_line;  // a refusal as printed on stderr
-  std::size_t states = 0;
-  double seconds = 0;      // wall-clock time
-  double cpu_seconds = 0;  // CPU time of this process
-  std::string strategy_text, strategy_json;
-  // Controller export and re-verification (--controller / --recheck).
-  std::string controller_status;  // "", "passed", "failed", "limit", "refused", "none" (game lost)
-  std::string controller_message;
-  std::string controller_json;  // the "recheck" JSON object
-};
+using Answer = report::QueryAnswer;
 
 Answer solve_control(const lang::CheckedSystem& system, const lang::CheckedQuery& query,
                      game::QueryOptions options, const std::string& strategy_format,
@@ -88,18 +76,9 @@ Answer check_plain(const lang::CheckedSystem& system, const lang::CheckedQuery& 
   solver::CheckResult result = solver::check_query(system, query, options);
   answer.states = result.statistics.stored;
   answer.seconds = result.statistics.seconds;
-  switch (result.verdict) {
-    case solver::Verdict::satisfied:
-      answer.status = "satisfied";
-      break;
-    case solver::Verdict::not_satisfied:
-      answer.status = "not_satisfied";
-      break;
-    case solver::Verdict::limit_reached:
-      answer.status = "limit";
-      answer.message = with_limit_option(result.message, result.limit);
-      break;
-  }
+  answer.status = report::verdict_status(result.verdict);
+  if (result.verdict == solver::Verdict::limit_reached)
+    answer.message = with_limit_option(result.message, result.limit);
   return answer;
 }
 
@@ -171,22 +150,12 @@ int run_solve(const po::variables_map& vm) {
     if (!json) {
       // With --strategy dot stdout is the graph alone; the verdicts go to stderr.
       std::ostream& out = strategy_format == "dot" ? std::cerr : std::cout;
-      out << "Query " << q->index + 1 << ": " << models::one_line(q->formula) << "\n";
-      if (answer.status == "satisfied")
-        out << "Property is satisfied.\n";
-      else if (answer.status == "not_satisfied")
-        out << "Property is NOT satisfied.\n";
-      else if (answer.status == "limit")
-        out << "Property is UNDECIDED: " << answer.message << " (" << answer.states
-            << " symbolic states stored)\n";
-      else
-        out << "Property is not checked: " << answer.message << "\n";
+      out << report::answer_verdict_text(answer);
       if (!answer.strategy_text.empty())
         std::cout << answer.strategy_text << "\n";
       else if (strategy_format == "json" && !answer.strategy_json.empty())
         std::cout << answer.strategy_json;
-      if (!answer.controller_message.empty() && answer.controller_status != "refused")
-        out << answer.controller_message << "\n";
+      out << report::answer_controller_text(answer);
     }
     if (answer.controller_status == "refused") std::cerr << "error: " << answer.controller_message << "\n";
     if (answer.controller_status == "failed")
@@ -207,24 +176,9 @@ int run_solve(const po::variables_map& vm) {
                    : any_false   ? exit_not_satisfied
                                  : exit_success;
   if (json) {
-    std::cout << "{\n  \"file\": " << models::json_quoted(model_path) << ",\n  \"queries\": [\n";
-    for (std::size_t k = 0; k < answers.size(); ++k) {
-      const auto& a = answers[k];
-      std::cout << "    {\"index\": " << a.query->index + 1
-                << ", \"formula\": " << models::json_quoted(a.query->formula)
-                << ", \"kind\": " << models::json_quoted(lang::query_kind_name(a.query->kind))
-                << ", \"status\": " << models::json_quoted(a.status) << ", \"states\": " << a.states
-                << ", \"seconds\": " << a.seconds << ", \"cpu_seconds\": " << a.cpu_seconds;
-      if (!a.message.empty()) std::cout << ", \"message\": " << models::json_quoted(a.message);
-      if (!a.strategy_json.empty()) std::cout << ",\n     \"strategy\": " << a.strategy_json;
-      if (!a.controller_json.empty())
-        std::cout << ",\n     \"recheck\": " << a.controller_json;
-      else if (!a.controller_status.empty())
-        std::cout << ",\n     \"recheck\": {\"status\": " << models::json_quoted(a.controller_status)
-                  << ", \"reason\": " << models::json_quoted(a.controller_message) << "}";
-      std::cout << "}" << (k + 1 < answers.size() ? ",\n" : "\n");
-    }
-    std::cout << "  ],\n  \"exit_code\": " << code << "\n}\n";
+    std::vector<std::string> objects;
+    for (const auto& a : answers) objects.push_back(report::answer_json(a));
+    std::cout << report::queries_json(model_path, objects, code);
   }
   return code;
 }

@@ -10,7 +10,6 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
-#include <sstream>
 
 #include "gotiga/cli/command.hpp"
 #include "gotiga/cli/controller_report.hpp"
@@ -26,7 +25,6 @@
 #include "gotiga/models/file_io.hpp"
 #include "gotiga/models/stopwatch.hpp"
 #include "gotiga/models/text.hpp"
-#include "gotiga/report/strategy.hpp"
 #include "gotiga/report/synthesis.hpp"
 #include "gotiga/report/synthesis_strategy.hpp"
 #include "gotiga/solver/game/solve_query.hpp"
@@ -139,15 +137,9 @@ int run_synth(const po::variables_map& vm) {
       if (controller_report.status == "passed" && !controller.file.empty())
         written.push_back(controller.file);
     }
-    if (strategy_format == "text") {
-      const ReadableStrategy readable = report::readable_strategy(*graph, g, *strategy);
-      strategy_output = readable.text;
-      omitted = readable.omitted;
-    }
-    if (strategy_format == "json")
-      strategy_output =
-          report::strategy_json(*graph, synthesis::plant_states_only(*graph, g, *strategy, omitted));
-    if (strategy_format == "dot") strategy_output = report::strategy_dot(*graph, g, *strategy);
+    const ReadableStrategy shown = report::synthesis_strategy(*graph, g, *strategy, strategy_format);
+    strategy_output = shown.text;
+    omitted = shown.omitted;
     if (want_dot) {
       const std::filesystem::path dir = vm["dot"].as<std::string>();
       std::error_code ec;

@@ -60,12 +60,7 @@ int run_verify(const po::variables_map& vm) {
   // covered states) costs memory, and an output format must not change the search.
   options.want_trace = with_trace;
   if (stderr_is_terminal() && !json) {
-    options.progress = [](const solver::Progress& p) {
-      std::cerr << "\r  explored " << p.explored << ", waiting " << p.waiting << ", stored " << p.stored
-                << ", "
-                << static_cast<std::size_t>(p.seconds > 0 ? static_cast<double>(p.explored) / p.seconds : 0)
-                << " states/s   " << std::flush;
-    };
+    options.progress = [](const solver::Progress& p) { std::cerr << report::progress_line(p) << std::flush; };
   }
 
   const auto checked = load_checked_model(model, query_path);
@@ -83,23 +78,15 @@ int run_verify(const po::variables_map& vm) {
       const std::clock_t cpu_start = std::clock();
       o.result = solver::check_query(checked->system, *q, options);
       o.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
-      if (options.progress) std::cerr << "\r" << std::string(70, ' ') << "\r" << std::flush;
-      switch (o.result.verdict) {
-        case solver::Verdict::satisfied:
-          o.status = "satisfied";
-          break;
-        case solver::Verdict::not_satisfied:
-          o.status = "not_satisfied";
-          any_false = true;
-          break;
-        case solver::Verdict::limit_reached:
-          o.status = "limit";
-          o.message = with_limit_option(o.result.message, o.result.limit);
-          any_limit = true;
-          break;
+      if (options.progress) std::cerr << report::progress_line_clear() << std::flush;
+      o.status = report::verdict_status(o.result.verdict);
+      any_false |= o.result.verdict == solver::Verdict::not_satisfied;
+      if (o.result.verdict == solver::Verdict::limit_reached) {
+        o.message = with_limit_option(o.result.message, o.result.limit);
+        any_limit = true;
       }
     } catch (const solver::ModelError& e) {
-      if (options.progress) std::cerr << "\r" << std::string(70, ' ') << "\r" << std::flush;
+      if (options.progress) std::cerr << report::progress_line_clear() << std::flush;
       o.status = "refused";
       o.message = model_error_text(e);
       any_refused = true;
@@ -113,10 +100,9 @@ int run_verify(const po::variables_map& vm) {
                    : any_false   ? exit_not_satisfied
                                  : exit_success;
   if (json) {
-    std::cout << "{\n  \"file\": " << models::json_quoted(model) << ",\n  \"queries\": [\n";
-    for (std::size_t k = 0; k < outcomes.size(); ++k)
-      std::cout << report::outcome_json(outcomes[k]) << (k + 1 < outcomes.size() ? ",\n" : "\n");
-    std::cout << "  ],\n  \"exit_code\": " << code << "\n}\n";
+    std::vector<std::string> objects;
+    for (const auto& o : outcomes) objects.push_back(report::outcome_json(o));
+    std::cout << report::queries_json(model, objects, code);
   }
   return code;
 }

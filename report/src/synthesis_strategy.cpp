@@ -4,6 +4,7 @@
 #include <set>
 
 #include "gotiga/models/text.hpp"
+#include "gotiga/report/strategy.hpp"
 #include "gotiga/synthesis/strategy.hpp"
 
 namespace gotiga::report {
@@ -189,6 +190,16 @@ std::string strategy_dot(solver::ZoneGraph& graph, const Game& g, const game::St
     }
   }
   return out + "}\n";
+}
+
+ReadableStrategy synthesis_strategy(solver::ZoneGraph& graph, const Game& g, const game::Strategy& strategy,
+                                    const std::string& format) {
+  if (format == "text") return readable_strategy(graph, g, strategy);
+  ReadableStrategy answer;
+  if (format == "json")
+    answer.text = strategy_json(graph, synthesis::plant_states_only(graph, g, strategy, answer.omitted));
+  if (format == "dot") answer.text = strategy_dot(graph, g, strategy);
+  return answer;
 }
 
 }  // namespace gotiga::report

@@ -8,6 +8,18 @@ namespace gotiga::report {
 
 namespace lang = models::language;
 
+const char* verdict_status(solver::Verdict verdict) {
+  switch (verdict) {
+    case solver::Verdict::satisfied:
+      return "satisfied";
+    case solver::Verdict::not_satisfied:
+      return "not_satisfied";
+    case solver::Verdict::limit_reached:
+      return "limit";
+  }
+  return "limit";
+}
+
 std::string outcome_text(const QueryOutcome& o, bool with_trace) {
   std::ostringstream out;
   out << "Query " << o.query->index + 1 << ": " << models::one_line(o.query->formula) << "\n";
@@ -96,6 +108,27 @@ std::string outcome_json(const QueryOutcome& o) {
   }
   out << "}";
   return out.str();
+}
+
+std::string queries_json(const std::string& file, const std::vector<std::string>& queries, int exit_code) {
+  std::ostringstream out;
+  out << "{\n  \"file\": " << models::json_quoted(file) << ",\n  \"queries\": [\n";
+  for (std::size_t k = 0; k < queries.size(); ++k)
+    out << queries[k] << (k + 1 < queries.size() ? ",\n" : "\n");
+  out << "  ],\n  \"exit_code\": " << exit_code << "\n}\n";
+  return out.str();
+}
+
+std::string progress_line(const solver::Progress& p) {
+  std::ostringstream out;
+  out << "\r  explored " << p.explored << ", waiting " << p.waiting << ", stored " << p.stored << ", "
+      << static_cast<std::size_t>(p.seconds > 0 ? static_cast<double>(p.explored) / p.seconds : 0)
+      << " states/s   ";
+  return out.str();
+}
+
+std::string progress_line_clear() {
+  return "\r" + std::string(70, ' ') + "\r";
 }
 
 }  // namespace gotiga::report

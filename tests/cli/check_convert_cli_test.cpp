@@ -69,6 +69,26 @@ TEST(CheckCommand, QueriesFromSiblingOrExplicitQueryFile) {
   EXPECT_NE(same.out.find("queries:     5"), std::string::npos) << same.out;
 }
 
+// The whole table, as printed for a model without errors: template counts
+// beside the instantiated system's.
+TEST(CheckCommand, TextSummary) {
+  auto r = run_gotiga("check " + corpus("tiga/concur05.xml"));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_NE(r.out.find("concur05.xml: ok\n"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.substr(r.out.find(": ok\n")),
+            ": ok\n"
+            "  templates:   1\n"
+            "  processes:   1\n"
+            "  clocks:      1\n"
+            "  variables:   0 (state vector slots)\n"
+            "  channels:    0\n"
+            "  locations:   6 in templates, 6 in processes\n"
+            "  edges:       7 in templates (3 uncontrollable), 7 in processes\n"
+            "  queries:     18\n"
+            "  unanalysed:  0 construct(s)\n"
+            "  warnings:    0\n");
+}
+
 TEST(CheckCommand, JsonSummary) {
   auto r = run_gotiga("check --json " + corpus("tiga/concur05.xml"));
   EXPECT_EQ(r.exit_code, 0);
@@ -80,6 +100,9 @@ TEST(CheckCommand, JsonSummary) {
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.out.find("\"ok\": false"), std::string::npos) << bad.out;
   EXPECT_NE(bad.out.find("\"severity\": \"error\""), std::string::npos) << bad.out;
+  // The system's counts only once its meaning was checked.
+  EXPECT_EQ(bad.out.find("\"processes\""), std::string::npos) << bad.out;
+  EXPECT_NE(r.out.find("\"processes\": 1,\n  \"clocks\": 1"), std::string::npos) << r.out;
 }
 
 TEST(CheckCommand, BadInputExitsTwoWithFileLineColumnAndPath) {

@@ -26,4 +26,9 @@ ReadableStrategy readable_strategy(solver::ZoneGraph& graph, const synthesis::Ga
 std::string strategy_dot(solver::ZoneGraph& graph, const synthesis::Game& game,
                          const solver::game::Strategy& strategy);
 
+// The strategy as `synth --strategy FORMAT` prints it: "text" (readable_strategy),
+// "json" (the plant states only) or "dot"; `text` is empty for another format.
+ReadableStrategy synthesis_strategy(solver::ZoneGraph& graph, const synthesis::Game& game,
+                                    const solver::game::Strategy& strategy, const std::string& format);
+
 }  // namespace gotiga::report

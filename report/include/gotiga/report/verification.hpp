@@ -4,6 +4,7 @@
 // diagnostic trace (symbolic and concrete), and as a JSON object.
 
 #include <string>
+#include <vector>
 
 #include "gotiga/models/language/checked_system.hpp"
 #include "gotiga/solver/checker/model_checker.hpp"
@@ -18,7 +19,19 @@ struct QueryOutcome {
   double cpu_seconds = 0;  // result.statistics.seconds is wall-clock time
 };
 
+// "satisfied", "not_satisfied" or "limit": the status word of a verdict.
+const char* verdict_status(solver::Verdict verdict);
+
 std::string outcome_text(const QueryOutcome& outcome, bool with_trace);
 std::string outcome_json(const QueryOutcome& outcome);
+
+// The JSON document of `verify` and `solve`: the file, one object per query
+// (outcome_json, answer_json) and the exit code.
+std::string queries_json(const std::string& file, const std::vector<std::string>& queries, int exit_code);
+
+// The search's progress as one line rewritten in place on a terminal.
+std::string progress_line(const solver::Progress& progress);
+// Blanks that line.
+std::string progress_line_clear();
 
 }  // namespace gotiga::report

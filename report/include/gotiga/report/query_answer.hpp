@@ -1,0 +1,33 @@
+#pragma once
+// The answer to one query of `gotiga solve` (a control: query solved as a
+// timed game, or a plain query model-checked) as text, the way verifytga
+// prints it ("Property is satisfied."), and as a JSON object.
+
+#include <string>
+
+#include "gotiga/models/language/checked_system.hpp"
+
+namespace gotiga::report {
+
+struct QueryAnswer {
+  const models::language::CheckedQuery* query = nullptr;
+  std::string status;  // satisfied, not_satisfied, refused, limit
+  std::string message;
+  std::string error_line;  // a refusal as printed on stderr
+  std::size_t states = 0;
+  double seconds = 0;      // wall-clock time
+  double cpu_seconds = 0;  // CPU time of this process
+  std::string strategy_text, strategy_json;
+  // Controller export and re-verification (report/controller.hpp).
+  std::string controller_status;  // "", "passed", "failed", "limit", "refused", "none" (game lost)
+  std::string controller_message;
+  std::string controller_json;  // the "recheck" JSON object
+};
+
+// "Query N: formula" and the verdict line.
+std::string answer_verdict_text(const QueryAnswer& answer);
+// The controller's paragraph ("" if none, or if refused: that is an error line).
+std::string answer_controller_text(const QueryAnswer& answer);
+std::string answer_json(const QueryAnswer& answer);
+
+}  // namespace gotiga::report
