@@ -5,6 +5,8 @@
 
 #include <deque>
 
+#include "semantics/subsumption_store.hpp"
+
 namespace gotiga::solver::detail {
 
 using zones::DBM;
@@ -18,10 +20,16 @@ struct Node {
   DiscreteId discrete;
   std::uint32_t parent;
   std::uint32_t transition;
-  std::uint32_t next_passed = no_node;  // next live node of the same discrete state
-  bool covered = false;                 // replaced in the passed list by a larger zone
-  bool expanded = false;                // its successors were computed (it may be a parent)
-  DBM zone;                             // released once covered, unless a trace may need it
+  std::uint32_t next_live = no_node;  // the passed list's link (SubsumptionStore)
+  bool covered = false;               // replaced in the passed list by a larger zone
+  bool expanded = false;              // its successors were computed (it may be a parent)
+  DBM zone;                           // released once covered, unless a trace may need it
+};
+
+struct PassedNodes {
+  std::deque<Node>* nodes;
+  const DBM& zone(std::uint32_t k) const { return (*nodes)[k].zone; }
+  std::uint32_t& next(std::uint32_t k) { return (*nodes)[k].next_live; }
 };
 
 constexpr std::uint32_t no_parent = no_node;
@@ -48,13 +56,11 @@ GoalFunction predicate_goal(ZoneGraph& graph, const models::language::Constraint
 ReachabilityResult find_reachable(ZoneGraph& graph, const GoalFunction& goal_in, const CheckOptions& options,
                                   SearchMonitor& monitor) {
   ReachabilityResult result;
-  std::deque<Node> nodes;             // grows without copying (a vector would briefly hold twice the nodes)
-  std::vector<std::uint32_t> passed;  // per discrete id: first live node (a list through next_passed)
+  std::deque<Node> nodes;  // grows without copying (a vector would briefly hold twice the nodes)
+  SubsumptionStore<PassedNodes> passed(PassedNodes{&nodes}, true);
   std::deque<std::uint32_t> waiting;
   const std::size_t matrix_bytes = 4u * graph.dimension() * graph.dimension();
-  std::size_t stored = 0;
-  std::size_t kept_covered = 0;      // covered zones whose matrix a trace may still need
-  std::size_t reached_discrete = 0;  // discrete states with a stored zone (each keeps one once it has one)
+  std::size_t kept_covered = 0;  // covered zones whose matrix a trace may still need
 
   auto finish = [&](std::uint32_t index, Federation goal) {
     result.found = true;
@@ -66,38 +72,26 @@ ReachabilityResult find_reachable(ZoneGraph& graph, const GoalFunction& goal_in,
   };
   // Inserts unless covered; returns the node index or no_parent.
   auto insert = [&](DiscreteId d, DBM zone, std::uint32_t parent, std::uint32_t transition) -> std::uint32_t {
-    if (d >= passed.size()) passed.resize(graph.store().size(), no_node);
-    const bool first_zone = passed[d] == no_node;
-    // The live zones of a state are an antichain: a covered zone removes nothing.
-    for (std::uint32_t* link = &passed[d]; *link != no_node;) {
-      Node& old = nodes[*link];
-      const zones::ZoneRelation r = zone.relation(old.zone);
-      if (r == zones::ZoneRelation::subset || r == zones::ZoneRelation::equal) return no_parent;
-      if (r == zones::ZoneRelation::superset) {
-        old.covered = true;
-        // Only a trace reads a parent's zone again; a node never expanded is no parent.
-        if (!old.expanded || !options.want_trace) {
-          DBM released(std::move(old.zone));
-        } else {
-          ++kept_covered;
-        }
-        --stored;
-        *link = old.next_passed;
-        continue;
-      }
-      link = &old.next_passed;
-    }
     const auto index = static_cast<std::uint32_t>(nodes.size());
-    nodes.push_back({d, parent, transition, passed[d], false, false, std::move(zone)});
-    passed[d] = index;
-    ++stored;
-    reached_discrete += first_zone ? 1 : 0;
+    if (passed.insert(d, zone, index) != passed.none) return no_parent;
+    for (const std::uint32_t k : passed.covered()) {
+      Node& old = nodes[k];
+      old.covered = true;
+      // Only a trace reads a parent's zone again; a node never expanded is no parent.
+      if (!old.expanded || !options.want_trace) {
+        DBM released(std::move(old.zone));
+      } else {
+        ++kept_covered;
+      }
+    }
+    nodes.push_back({d, parent, transition, no_node, false, false, std::move(zone)});
     return index;
   };
 
   // Every node stays (a trace walks the parents), its matrix only while live or kept.
   auto store_bytes = [&] {
-    return nodes.size() * sizeof(Node) + (stored + kept_covered) * matrix_bytes + graph.memory_bytes();
+    return nodes.size() * sizeof(Node) + (passed.live() + kept_covered) * matrix_bytes +
+           passed.memory_bytes() + graph.memory_bytes();
   };
 
   SymbolicState init = graph.initial();
@@ -108,8 +102,8 @@ ReachabilityResult find_reachable(ZoneGraph& graph, const GoalFunction& goal_in,
     const auto index = insert(init.discrete, std::move(init.zone), no_parent, 0);
     if (!g.is_empty()) {
       finish(index, std::move(g));
-      result.statistics.stored = stored;
-      result.statistics.discrete_states = reached_discrete;
+      result.statistics.stored = passed.live();
+      result.statistics.discrete_states = passed.discrete_states();
       return result;
     }
     waiting.push_back(index);
@@ -128,7 +122,7 @@ ReachabilityResult find_reachable(ZoneGraph& graph, const GoalFunction& goal_in,
     if (nodes[index].covered) continue;
     nodes[index].expanded = true;
     ++explored;
-    monitor.tick(explored, waiting.size(), stored, store_bytes());
+    monitor.tick(explored, waiting.size(), passed.live(), store_bytes());
     const DiscreteId d = nodes[index].discrete;
     const DBM zone = nodes[index].zone;
     graph.successors(d, zone, successors);
@@ -139,13 +133,13 @@ ReachabilityResult find_reachable(ZoneGraph& graph, const GoalFunction& goal_in,
       Federation g = goal_in(target_state, nodes[child].zone);
       if (!g.is_empty()) {
         finish(child, std::move(g));
-        result.statistics = {explored, stored, reached_discrete, store_bytes(), 0};
+        result.statistics = {explored, passed.live(), passed.discrete_states(), store_bytes(), 0};
         return result;
       }
       waiting.push_back(child);
     }
   }
-  result.statistics = {explored, stored, reached_discrete, store_bytes(), 0};
+  result.statistics = {explored, passed.live(), passed.discrete_states(), store_bytes(), 0};
   return result;
 }
 

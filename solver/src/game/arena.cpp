@@ -12,41 +12,37 @@ using zones::Federation;
 namespace lang = models::language;
 
 Arena::Arena(ZoneGraph& graph, const Objective& objective, const SolverOptions& options, bool cover_included)
-    : graph_(graph), objective_(objective), options_(options), cover_included_(cover_included) {
+    : graph_(graph),
+      objective_(objective),
+      options_(options),
+      cover_included_(cover_included),
+      by_discrete_(MatchedNodes{this}, cover_included) {
   SymbolicState initial = graph_.initial();
   bool created = false;
   intern(initial.discrete, std::move(initial.zone), created);
 }
 
 std::uint32_t Arena::intern(DiscreteId discrete, DBM zone, bool& created) {
-  auto& same_state = by_discrete_[discrete];
-  std::vector<std::uint32_t> included;  // nodes the new zone would cover
-  for (std::uint32_t id : same_state) {
-    const zones::ZoneRelation r = zone.relation(nodes_[id].zone);
-    if (r == zones::ZoneRelation::subset || r == zones::ZoneRelation::equal) {
-      created = false;
-      return id;
-    }
-    if (r == zones::ZoneRelation::superset) included.push_back(id);
+  const auto id = static_cast<std::uint32_t>(nodes_.size());
+  if (const std::uint32_t existing = by_discrete_.insert(discrete, zone, id); existing != by_discrete_.none) {
+    created = false;
+    return existing;
   }
   if (options_.max_states != 0 && nodes_.size() >= options_.max_states)
     throw StateLimitReached(
         "more than " + std::to_string(options_.max_states) + " symbolic states; the game is not decided",
         nodes_.size());
-  const auto id = static_cast<std::uint32_t>(nodes_.size());
   nodes_.emplace_back(discrete, std::move(zone));
+  next_matched_.push_back(by_discrete_.none);
   if (cover_included_) {
     // Forward zones of a state tend to grow as the exploration goes on: the
     // nodes the new one includes take their sets from it from now on (they
     // are its parents, so they follow its updates) and are no longer matched.
-    for (const std::uint32_t other : included) {
+    for (const std::uint32_t other : by_discrete_.covered()) {
       nodes_[other].covered_by = id;
       nodes_[id].parents.push_back(other);
     }
-    if (!included.empty())
-      std::erase_if(same_state, [&](std::uint32_t other) { return nodes_[other].covered_by == id; });
   }
-  same_state.push_back(id);
   goal_.emplace_back(dimension());
   lost_.emplace_back(dimension());
   sets_computed_.push_back(false);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "gotiga/solver/game/game_solver.hpp"
+#include "semantics/subsumption_store.hpp"
 
 namespace gotiga::solver::game {
 
@@ -18,6 +19,8 @@ class Arena {
   // discrete state covers them (GameNode::covered_by); without it (the
   // backward fixed point, kept naive as the on-the-fly's reference) they stay.
   Arena(ZoneGraph& graph, const Objective& objective, const SolverOptions& options, bool cover_included);
+  Arena(const Arena&) = delete;  // the store points at the arena
+  Arena& operator=(const Arena&) = delete;
 
   ZoneGraph& graph() { return graph_; }
   const Objective& objective() const { return objective_; }
@@ -75,7 +78,13 @@ class Arena {
   SolverOptions options_;
   bool cover_included_;
   std::vector<GameNode> nodes_;
-  std::unordered_map<DiscreteId, std::vector<std::uint32_t>> by_discrete_;
+  std::vector<std::uint32_t> next_matched_;  // per node: the store's link
+  struct MatchedNodes {
+    Arena* arena;
+    const zones::DBM& zone(std::uint32_t n) const { return arena->nodes_[n].zone; }
+    std::uint32_t& next(std::uint32_t n) { return arena->next_matched_[n]; }
+  };
+  SubsumptionStore<MatchedNodes> by_discrete_;  // the nodes matched by intern()
   std::vector<zones::Federation> goal_, lost_;
   std::vector<bool> sets_computed_;
   std::unordered_map<DiscreteId, std::vector<zones::Federation>> forced_;

@@ -9,6 +9,7 @@
 #include "gotiga/models/language/checked_system.hpp"
 #include "gotiga/solver/checker/model_checker.hpp"
 #include "gotiga/solver/game/controller.hpp"
+#include "semantics/subsumption_store.hpp"
 
 namespace gotiga::solver::game {
 
@@ -120,29 +121,22 @@ SearchOutcome search_before_goal(const lang::CheckedSystem& system, const lang::
     DiscreteId discrete;
     zones::DBM zone;
     std::uint32_t parent;
-    std::uint32_t transition;  // in transitions(parent's state)
+    std::uint32_t transition;        // in transitions(parent's state)
+    std::uint32_t next_live = none;  // the store's link
     bool covered = false;
   };
   std::deque<Node> nodes;
-  std::unordered_map<DiscreteId, std::vector<std::uint32_t>> live;  // per state: stored, not covered
-  std::size_t stored = 0;
+  struct LiveNodes {
+    std::deque<Node>* nodes;
+    const zones::DBM& zone(std::uint32_t k) const { return (*nodes)[k].zone; }
+    std::uint32_t& next(std::uint32_t k) { return (*nodes)[k].next_live; }
+  };
+  SubsumptionStore<LiveNodes> live(LiveNodes{&nodes}, true);  // per state: stored, not covered
   auto admit = [&](DiscreteId d, zones::DBM zone, std::uint32_t parent, std::uint32_t transition) {
-    auto& list = live[d];
-    for (std::size_t k = 0; k < list.size();) {
-      const zones::ZoneRelation r = zone.relation(nodes[list[k]].zone);
-      if (r == zones::ZoneRelation::subset || r == zones::ZoneRelation::equal) return;
-      if (r == zones::ZoneRelation::superset) {
-        nodes[list[k]].covered = true;  // its zone stays: a trace may pass through it
-        list[k] = list.back();
-        list.pop_back();
-        --stored;
-        continue;
-      }
-      ++k;
-    }
-    list.push_back(static_cast<std::uint32_t>(nodes.size()));
+    const auto index = static_cast<std::uint32_t>(nodes.size());
+    if (live.insert(d, zone, index) != live.none) return;
+    for (const std::uint32_t k : live.covered()) nodes[k].covered = true;  // its zone stays: a trace may pass
     nodes.push_back({d, std::move(zone), parent, transition});
-    ++stored;
   };
   SymbolicState init = graph.initial();
   if (init.zone.is_empty()) return out;
@@ -150,7 +144,7 @@ SearchOutcome search_before_goal(const lang::CheckedSystem& system, const lang::
   std::vector<Successor> successors;
   for (std::uint32_t k = 0; k < nodes.size(); ++k) {
     if (nodes[k].covered) continue;
-    if (max_states && stored > max_states) {
+    if (max_states && live.live() > max_states) {
       out.limit = true;
       break;
     }
@@ -213,7 +207,7 @@ SearchOutcome search_before_goal(const lang::CheckedSystem& system, const lang::
       for (auto& s : successors) admit(s.target, std::move(s.zone), k, s.transition);
     }
   }
-  out.stored = stored;
+  out.stored = live.live();
   return out;
 }
 
