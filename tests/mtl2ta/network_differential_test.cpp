@@ -109,6 +109,34 @@ void compose(models::Network& n, const Constraint& c, const ObserverSet& set, bo
   compose_observers(n, set, d, options);
 }
 
+// Model-checks `E<> (W.wi && turn == 0 && (condition))` for every position i
+// of a word of `positions` steps and every condition, on the composed network
+// `n`: verdict [i * conditions.size() + j]. Errors of the network or of a query
+// go to `error`.
+std::vector<bool> reachable_at_positions(models::Network n, std::size_t positions, const std::string& turn,
+                                         const std::vector<std::string>& conditions, std::string& error) {
+  for (std::size_t i = 0; i < positions; ++i)
+    for (const std::string& condition : conditions) {
+      models::Query q;
+      q.formula.text = "E<> (W.w" + std::to_string(i) + " && " + turn + " == 0 && (" + condition + "))";
+      n.queries.push_back(q);
+    }
+  models::Diagnostics d;
+  auto system = models::language::check_network(n, d);
+  auto checked = d.has_errors() ? std::vector<models::language::CheckedQuery>{}
+                                : models::language::check_queries(system, n.queries, d);
+  if (d.has_errors()) {
+    error = d.all().front().format();
+    return {};
+  }
+  solver::CheckOptions options;
+  options.want_trace = false;
+  std::vector<bool> verdicts;
+  for (const auto& q : checked)
+    verdicts.push_back(solver::check_query(system, q, options).verdict == solver::Verdict::satisfied);
+  return verdicts;
+}
+
 void run_network_differential(ObserverShape shape, std::uint64_t seed, int count, bool stacked = false,
                               bool with_clock_atoms = false) {
   Generator gen(seed);
@@ -142,26 +170,14 @@ void run_network_differential(ObserverShape shape, std::uint64_t seed, int count
       ASSERT_FALSE(cd.has_errors()) << cd.all().front().format();
       std::string verdict =
           o.violated_variable + (o.pending_variable.empty() ? "" : " || " + o.pending_variable);
-      for (std::size_t i = 0; i < w.size(); ++i) {
-        models::Query reach, bad;
-        reach.formula.text = "E<> (W.w" + std::to_string(i) + " && " + turn + " == 0)";
-        bad.formula.text = "E<> (W.w" + std::to_string(i) + " && " + turn + " == 0 && (" + verdict + "))";
-        n.queries.push_back(reach);
-        n.queries.push_back(bad);
-      }
-      auto system = models::language::check_network(n, cd);
-      ASSERT_FALSE(cd.has_errors()) << text << ": " << cd.all().front().format();
-      auto checked = models::language::check_queries(system, n.queries, cd);
-      ASSERT_FALSE(cd.has_errors()) << cd.all().front().format();
-      solver::CheckOptions options;
-      options.want_trace = false;
+      std::string error;
+      const std::vector<bool> holds = reachable_at_positions(n, w.size(), turn, {"true", verdict}, error);
+      ASSERT_TRUE(error.empty()) << text << ": " << error;
       ++words;
       for (std::size_t i = 0; i < w.size(); ++i) {
-        auto reach = solver::check_query(system, checked[2 * i], options);
-        auto bad = solver::check_query(system, checked[2 * i + 1], options);
         queries += 2;
-        ASSERT_EQ(reach.verdict, solver::Verdict::satisfied) << text << ": position " << i << " unreachable";
-        bool observed = bad.verdict == solver::Verdict::satisfied;
+        ASSERT_TRUE(holds[2 * i]) << text << ": position " << i << " unreachable";
+        const bool observed = holds[2 * i + 1];
         violations += expected[i];
         std::string trace;
         for (std::size_t j = 0; j <= i; ++j) trace += " @" + w[j].time.to_string() + "{" + bits(w[j]) + "}";
@@ -189,6 +205,130 @@ TEST(NetworkDifferential, ClockAtomsAgreeUnderTheModelChecker) {
 
 TEST(NetworkDifferential, SecondObserverSetOnAComposedNetworkAgrees) {
   run_network_differential(ObserverShape::chain, 424244, 60, /*stacked=*/true);
+}
+
+// Bounded-obligation observers under the model checker, with K slots (one
+// per position: never overflows; 1 and 2: overflow happens). Per prefix k:
+// `E<> (W.wk && obs_turn == 0 && overflow)`; without overflow the verdict
+// equals the evaluator's, with it the prefix counts as violated, and the
+// overflow is sticky. The hand-written formulas name every construction
+// (F/U/G/!F[a,b] under G, O/H/S[a,b], closed, open and half-open ends,
+// (0,b]); the random ones nest them. Integer time stamps put positions
+// exactly at a and b and at equal times.
+struct ObligationCounts {
+  int formulas = 0, with_slots = 0, prefixes = 0, violations = 0, overflowed = 0, compared_after_small_k = 0;
+};
+
+void check_obligation_formula(const std::string& text, Generator& gen, int words, ObligationCounts& counts) {
+  constexpr int max_length = 6;
+  const Constraint c = ground_constraint(text);
+  std::vector<ObserverSet> sets;
+  for (int slots : {max_length, 1, 2}) {
+    ObserverOptions options;
+    options.shape = gen.pick(2) ? ObserverShape::chain : ObserverShape::collapsed;
+    options.obligations = slots;
+    models::Diagnostics d;
+    sets.push_back(compile_observers({c}, d, options));
+    ASSERT_FALSE(d.has_errors()) << text << "\n" << d.all().front().format();
+  }
+  ++counts.formulas;
+  counts.with_slots += !sets[0].observers.at(0).overflow_variable.empty();
+  for (int wi = 0; wi < words; ++wi) {
+    TimedWord w = gen.word(/*integer_steps=*/true, max_length);
+    const std::vector<bool> expected = reference_verdicts(*c.formula, w);
+    std::vector<StepKind> kinds;
+    for (std::size_t i = 0; i < w.size(); ++i) kinds.push_back(static_cast<StepKind>(gen.pick(3)));
+    std::string trace;
+    for (const Position& p : w) trace += " @" + p.time.to_string() + "{" + bits(p) + "}";
+    for (std::size_t s = 0; s < sets.size(); ++s) {
+      const Observer& o = sets[s].observers.at(0);
+      const std::string turn = sets[s].names.turn_variable();
+      const std::string overflow = o.overflow_variable.empty() ? "false" : o.overflow_variable;
+      models::Network n = word_automaton(w, kinds);
+      models::Diagnostics cd;
+      compose_observers(n, sets[s], cd);
+      ASSERT_FALSE(cd.has_errors()) << cd.all().front().format();
+      const std::string verdict =
+          o.violated_variable + (o.pending_variable.empty() ? "" : " || " + o.pending_variable);
+      std::string error;
+      const std::vector<bool> verdicts = reachable_at_positions(
+          n, w.size(), turn, {"true", verdict, overflow, "!(" + overflow + ")"}, error);
+      ASSERT_TRUE(error.empty()) << text << ": " << error;
+      auto holds = [&](std::size_t i, std::size_t which) { return verdicts[4 * i + which]; };
+      bool overflowed = false;
+      for (std::size_t i = 0; i < w.size(); ++i) {
+        const std::string where = "formula " + text + " with " + std::to_string(o.obligation_slots) +
+                                  " slots, prefix " + std::to_string(i + 1) + ":" + trace;
+        ASSERT_TRUE(holds(i, 0)) << where << ": position unreachable";
+        const bool bad = holds(i, 1), in_overflow = holds(i, 2), overflow_free = holds(i, 3);
+        // The word automaton has one run: the overflow bit is decided.
+        ASSERT_NE(in_overflow, overflow_free) << where;
+        ASSERT_TRUE(!overflowed || in_overflow) << where << ": left the overflow";
+        overflowed = in_overflow;
+        if (s == 0) {
+          ASSERT_FALSE(in_overflow) << where << ": overflow with a slot per position";
+          ++counts.prefixes;
+          counts.violations += expected[i];
+        }
+        if (in_overflow) {
+          ++counts.overflowed;
+          ASSERT_TRUE(bad) << where << ": an overflow must count as a violation";
+        } else {
+          counts.compared_after_small_k += s > 0;
+          ASSERT_EQ(bad, expected[i])
+              << where << ": evaluator says " << (expected[i] ? "violated" : "satisfied");
+        }
+      }
+    }
+  }
+}
+
+TEST(NetworkDifferential, BoundedObligationObserversAgreeUnderTheModelCheckerUntilTheyOverflow) {
+  Generator gen(20271217);
+  ObligationCounts counts;
+  for (const char* text : {"G (p -> F[1,2] q)",
+                           "G (p -> F(0,2] q)",
+                           "G (p -> F(1,3) q)",
+                           "G (p -> F[2,3) q)",
+                           "G (p -> (q U[1,2] r))",
+                           "G (p -> (q U(0,2] r))",
+                           "G (p -> (q U(1,3) r))",
+                           "G (p -> G[1,2] q)",
+                           "G (p -> G(0,2] q)",
+                           "G (p -> G(1,2) q)",
+                           "G (p -> !F[1,2] q)",
+                           "G (p -> !F(0,1] q)",
+                           "G (p -> !F[1,3) q)",
+                           "G (p -> O[1,2] q)",
+                           "G (p -> O(0,2] q)",
+                           "G (p -> O(1,3) q)",
+                           "G (p -> H[1,2] q)",
+                           "G (p -> H(0,2] q)",
+                           "G (p -> H[1,3) q)",
+                           "G (p -> (q S[1,2] r))",
+                           "G (p -> (q S(0,2] r))",
+                           "G (p -> (q S(1,3) r))",
+                           "G (p -> (F[1,2] q & O[1,2] r))",
+                           "G (O[1,2] p -> F[1,2] q)",
+                           "G (p -> F[1,2] (q S[0,1] r))"}) {
+    check_obligation_formula(text, gen, 12, counts);
+    if (HasFatalFailure()) return;
+  }
+  ASSERT_EQ(counts.with_slots, counts.formulas) << "every hand-written formula has a bounded obligation";
+  gen.windows = true;
+  for (int k = 0; k < 150; ++k) {
+    check_obligation_formula(gen.top(2), gen, 3, counts);
+    if (HasFatalFailure()) return;
+  }
+  EXPECT_GT(counts.with_slots, counts.formulas / 3);
+  EXPECT_GT(counts.violations, counts.prefixes / 10);
+  EXPECT_LT(counts.violations, counts.prefixes * 9 / 10);
+  EXPECT_GT(counts.overflowed, counts.prefixes / 50);
+  EXPECT_GT(counts.compared_after_small_k, counts.prefixes);
+  std::cout << "[network obligations] " << counts.formulas << " formulas (" << counts.with_slots
+            << " with slots), " << counts.prefixes << " prefixes, " << counts.violations
+            << " violating; with 1 or 2 slots: " << counts.overflowed << " in overflow, "
+            << counts.compared_after_small_k << " compared exactly\n";
 }
 
 // Location atoms {W.wk} become tracker variables maintained by W's edges.
