@@ -84,6 +84,36 @@ void BM_RunnerEq10(benchmark::State& state) {
 }
 BENCHMARK(BM_RunnerEq10)->Arg(100)->Arg(1000);
 
+// Bounded-obligation observers as K (slots per window operator) grows: the
+// compile time, and the observer's size as counters (locations, edges, clocks).
+void BM_CompileObligationsK(benchmark::State& state, const char* text) {
+  Vocabulary v;
+  v.domains = {Domain{"Object", {"o1"}}};
+  v.durative_actions = {{"pick", {"Object"}}};
+  v.fluents = {{"Holding", {"Object"}}};  // Parked: a platform global
+  gotiga::models::Diagnostics d;
+  Constraint c{"c", ground(parse_formula(text), v, d), {}};
+  ObserverOptions options;
+  options.obligations = static_cast<int>(state.range(0));
+  ObserverSet set;
+  for (auto _ : state) {
+    gotiga::models::Diagnostics cd;
+    set = compile_observers({c}, cd, options);
+    benchmark::DoNotOptimize(set);
+  }
+  const Observer& o = set.observers.at(0);
+  state.counters["locations"] = static_cast<double>(o.location_count());
+  state.counters["edges"] = static_cast<double>(o.edge_count());
+  state.counters["clocks"] = o.clocks;
+}
+BENCHMARK_CAPTURE(BM_CompileObligationsK, F12, "G (occ(e_pick(o1)) -> F[1,2] Parked)")
+    ->DenseRange(1, 6)
+    ->Arg(8);
+BENCHMARK_CAPTURE(BM_CompileObligationsK, O25, "G (occ(s_pick(o1)) -> O[2,5] Parked)")
+    ->DenseRange(1, 6)
+    ->Arg(8);
+BENCHMARK_CAPTURE(BM_CompileObligationsK, G25, "G (Parked -> G[2,5] !Holding(o1))")->DenseRange(1, 6)->Arg(8);
+
 }  // namespace
 
 BENCHMARK_MAIN();
