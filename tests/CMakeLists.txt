@@ -17,7 +17,9 @@ function(gotiga_test_suite dir)
     GOTIGA_SHARED_DIR="${GOTIGA_SHARED_DIR}"
     GOTIGA_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     GOTIGA_BINARY="$<TARGET_FILE:gotiga>")
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  # A hung test fails after 15 minutes. The pipeline shards need about 100 s
+  # on an idle 2-core machine, and over 300 s when other jobs share it.
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endfunction()
 
 gotiga_test_suite(models LIBS gotiga::models gotiga::importers)

@@ -280,7 +280,7 @@ class PipelineGenerator {
 
   std::string typical() {
     const std::string c = std::to_string(pick(4));
-    switch (pick(8)) {
+    switch (pick(12)) {
       case 0:
         return "G (p -> O[0," + c + "] q)";
       case 1:
@@ -295,6 +295,16 @@ class PipelineGenerator {
         return "G (p -> Y q)";
       case 6:
         return "G (p -> G[0," + c + "] !q)";
+      // Windows that exclude 0: bounded-obligation observers (K slots), whose
+      // overflow counts as a violation; a loss they may cause is undecided.
+      case 7:
+        return "G (p -> F[1," + std::to_string(1 + pick(4)) + "] q)";
+      case 8:
+        return "G (p -> O[1," + std::to_string(1 + pick(4)) + "] q)";
+      case 9:
+        return "G (p -> G(0," + std::to_string(1 + pick(3)) + "] !q)";
+      case 10:
+        return "G (p -> (q S[1," + std::to_string(1 + pick(3)) + "] r))";
       default:
         return "G (p -> !q)";
     }
