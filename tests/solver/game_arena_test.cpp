@@ -12,7 +12,8 @@
 using namespace gotiga;
 using namespace gotiga::testing;
 using solver::game::Algorithm;
-using solver::game::GameNode;
+using solver::game::explored_state;
+using solver::game::ExploredState;
 using zones::Federation;
 
 namespace {
@@ -52,11 +53,12 @@ TEST(GameArena, CoveredNodesTakeTheSetsOfTheirCover) {
     EXPECT_EQ(otf.result.winning, expected[q] == 'Y') << q;
     EXPECT_EQ(backward.result.winning, expected[q] == 'Y') << q;
     std::size_t covered = 0;
-    const auto& nodes = otf.result.nodes;
-    for (const GameNode& node : nodes) {
-      if (node.covered_by == GameNode::not_covered) continue;
+    for (std::uint32_t n = 0; n < otf.result.states; ++n) {
+      const ExploredState node = explored_state(otf.result, n);
+      if (!node.covered_by) continue;
       ++covered;
-      const GameNode& cover = nodes.at(node.covered_by);
+      ASSERT_LT(*node.covered_by, otf.result.states);
+      const ExploredState cover = explored_state(otf.result, *node.covered_by);
       EXPECT_EQ(cover.discrete, node.discrete);
       EXPECT_TRUE(node.zone.is_subset_of(cover.zone));
       if (!otf.result.decided_early) {
@@ -65,7 +67,8 @@ TEST(GameArena, CoveredNodesTakeTheSetsOfTheirCover) {
         EXPECT_TRUE(node.winning.set_equals(expected_winning)) << q;
       }
     }
-    for (const GameNode& node : backward.result.nodes) EXPECT_EQ(node.covered_by, GameNode::not_covered);
+    for (std::uint32_t n = 0; n < backward.result.states; ++n)
+      EXPECT_FALSE(explored_state(backward.result, n).covered_by);
     if (q == 0) {
       EXPECT_GT(covered, 0u) << "the forward zones of some state grow";
     }

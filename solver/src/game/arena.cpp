@@ -295,7 +295,7 @@ void Arena::finish(GameResult& result) {
   for (const auto& node : nodes_)
     if (!forced_.count(node.discrete)) compute_forced(node.discrete);
   result.forced = std::move(forced_);
-  result.nodes = std::move(nodes_);
+  result.arena = std::make_shared<const SolvedArena>(SolvedArena{std::move(nodes_)});
 }
 
 }  // namespace gotiga::solver::game

@@ -8,6 +8,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "game/game_node.hpp"
 #include "gotiga/solver/game/game_solver.hpp"
 #include "semantics/subsumption_store.hpp"
 

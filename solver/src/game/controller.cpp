@@ -8,6 +8,7 @@
 #include <set>
 
 #include "controller_plant.hpp"
+#include "game/game_node.hpp"
 #include "gotiga/models/text.hpp"
 
 namespace gotiga::solver::game {
@@ -473,7 +474,7 @@ void Builder::plan_states() {
     }
   }
   if (reachability_) {
-    for (const auto& node : result_.nodes)
+    for (const auto& node : nodes_of(result_))
       if (!node.terminal.is_empty()) plan_of(node.discrete).won.add(node.terminal);
   } else if (objective_.goal) {
     // A[ p W q ]: once q holds the game is won; the controller lets go there.
@@ -821,7 +822,7 @@ void Builder::encode_instant_state(const Plan& plan) {
 
 void Builder::classify_edges() {
   std::set<DiscreteId> seen;
-  for (const auto& node : result_.nodes) {
+  for (const auto& node : nodes_of(result_)) {
     if (!seen.insert(node.discrete).second) continue;
     for (const auto& t : graph_.transitions(node.discrete)) {
       if (t.controllable) continue;

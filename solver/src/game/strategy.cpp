@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 
+#include "game/game_node.hpp"
 #include "gotiga/models/text.hpp"
 
 namespace gotiga::solver::game {
@@ -54,6 +55,7 @@ template <typename MayTake>
 StateStrategy layered_state(ZoneGraph& graph, const GameResult& result, DiscreteId discrete,
                             std::vector<RankedLayer>& layers, const Federation& done, bool prefer_wait,
                             MayTake may_take) {
+  const std::vector<GameNode>& nodes = nodes_of(result);
   StateStrategy state;
   state.discrete = discrete;
   std::sort(layers.begin(), layers.end(),
@@ -65,7 +67,7 @@ StateStrategy layered_state(ZoneGraph& graph, const GameResult& result, Discrete
     remaining.subtract(covered);
     if (remaining.is_empty()) continue;
     covered.add(remaining);
-    const GameNode& node = result.nodes[layer.node];
+    const GameNode& node = nodes[layer.node];
     if (prefer_wait) {
       // Waiting is preferred (as verifytga prints it) where the delay reaches a
       // lower layer of this node while no environment move leads outside the
@@ -76,8 +78,8 @@ StateStrategy layered_state(ZoneGraph& graph, const GameResult& result, Discrete
         for (const auto& e : node.edges) {
           const Transition& t = graph.transitions(discrete)[e.transition];
           if (t.controllable) continue;
-          Federation outside(result.nodes[e.target].zone);
-          outside.subtract(attractor_below(result.nodes[e.target], layer.rank, dimension));
+          Federation outside(nodes[e.target].zone);
+          outside.subtract(attractor_below(nodes[e.target], layer.rank, dimension));
           if (!outside.is_empty()) bad.add(graph.predecessor(t, outside));
         }
         Federation wait = graph.delay_allowed(discrete) ? zones::predecessor_safe_delay(own_lower, bad)
@@ -95,7 +97,7 @@ StateStrategy layered_state(ZoneGraph& graph, const GameResult& result, Discrete
       const Transition& t = graph.transitions(discrete)[e.transition];
       Federation region = may_take(node, e, t);
       if (region.is_empty()) continue;
-      Federation lower = attractor_below(result.nodes[e.target], layer.rank, dimension);
+      Federation lower = attractor_below(nodes[e.target], layer.rank, dimension);
       if (lower.is_empty()) continue;
       Federation act = graph.predecessor(t, lower);
       act.intersect(region);
@@ -113,6 +115,7 @@ StateStrategy layered_state(ZoneGraph& graph, const GameResult& result, Discrete
 }  // namespace
 
 Strategy extract_strategy(ZoneGraph& graph, const GameResult& result) {
+  const std::vector<GameNode>& nodes = nodes_of(result);
   Strategy strategy;
   strategy.kind = result.kind;
   const bool controller = result.winning;
@@ -122,9 +125,9 @@ Strategy extract_strategy(ZoneGraph& graph, const GameResult& result) {
   // Group nodes by discrete state, in order of first appearance.
   std::map<DiscreteId, std::vector<std::uint32_t>> by_state;
   std::vector<DiscreteId> order;
-  for (std::uint32_t n = 0; n < result.nodes.size(); ++n) {
-    auto [it, inserted] = by_state.try_emplace(result.nodes[n].discrete);
-    if (inserted) order.push_back(result.nodes[n].discrete);
+  for (std::uint32_t n = 0; n < nodes.size(); ++n) {
+    auto [it, inserted] = by_state.try_emplace(nodes[n].discrete);
+    if (inserted) order.push_back(nodes[n].discrete);
     it->second.push_back(n);
   }
 
@@ -135,7 +138,7 @@ Strategy extract_strategy(ZoneGraph& graph, const GameResult& result) {
       // Controller reaching the goal, or environment forcing a bad state: follow the ranks.
       std::vector<RankedLayer> layers;
       for (std::uint32_t n : members)
-        for (const auto& layer : result.nodes[n].layers) layers.push_back({layer.rank, n, &layer.points});
+        for (const auto& layer : nodes[n].layers) layers.push_back({layer.rank, n, &layer.points});
       if (layers.empty()) continue;
       auto may_take = [&](const GameNode& node, const GameNode::Edge& e, const Transition& t) {
         if (controller == t.controllable) return Federation(node.zone);
@@ -148,7 +151,7 @@ Strategy extract_strategy(ZoneGraph& graph, const GameResult& result) {
       // Points where the objective is already decided (goal, or bad for the
       // environment) need no rule.
       Federation done(dimension);
-      for (std::uint32_t n : members) done.add(result.nodes[n].terminal);
+      for (std::uint32_t n : members) done.add(nodes[n].terminal);
       StateStrategy s = layered_state(graph, result, discrete, layers, done, controller, may_take);
       if (!s.rules.empty()) strategy.states.push_back(std::move(s));
     } else {
@@ -158,15 +161,14 @@ Strategy extract_strategy(ZoneGraph& graph, const GameResult& result) {
       s.discrete = discrete;
       Federation region(dimension);
       for (std::uint32_t n : members)
-        region.add(controller ? result.nodes[n].winning
-                              : Federation(result.nodes[n].zone) - result.nodes[n].winning);
+        region.add(controller ? nodes[n].winning : Federation(nodes[n].zone) - nodes[n].winning);
       if (region.is_empty()) continue;
       for (std::uint32_t n : members) {
-        const GameNode& node = result.nodes[n];
+        const GameNode& node = nodes[n];
         for (const auto& e : node.edges) {
           const Transition& t = graph.transitions(discrete)[e.transition];
           if (t.controllable != controller) continue;
-          const GameNode& target = result.nodes[e.target];
+          const GameNode& target = nodes[e.target];
           Federation stay = controller ? target.winning : Federation(target.zone) - target.winning;
           if (stay.is_empty()) continue;
           Federation act = graph.predecessor(t, stay);

@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -42,54 +43,29 @@ struct SolverOptions {
   std::function<void(std::size_t, std::size_t)> progress;
 };
 
-// One symbolic state of the explored arena and what the solver knows of it.
-struct GameNode {
-  DiscreteId discrete = 0;
-  zones::DBM zone;            // delay-closed forward zone
-  zones::Federation winning;  // points of `zone` from which the controller wins (final after solve)
-  zones::Federation losing;   // safety games: points from which the environment forces a bad state
-  // The attractor (winning for reachability, losing for safety) in the order
-  // its points were added: rank k is the k-th successful update of the whole
-  // run. This is the progress measure strategies follow.
-  struct Layer {
-    std::uint64_t rank;
-    zones::Federation points;
-  };
-  std::vector<Layer> layers;
-  struct Edge {
-    std::uint32_t transition;  // index in ZoneGraph::transitions(discrete)
-    std::uint32_t target;      // node index
-  };
-  std::vector<Edge> edges;
-  std::vector<std::uint32_t> parents;  // nodes with an edge to this one
-  // Where the objective is decided at once: the goal q (reachability) or the
-  // violating points, neither p nor q (safety).
-  zones::Federation terminal;
-  zones::Federation violating;  // neither p nor q: the run has lost here
-  bool expanded = false;
-  // On the fly only: a later node of the same discrete state whose zone
-  // includes this one's. This node's sets are then that node's restricted to
-  // its zone (exact: each node's sets are exact on its whole zone), and it is
-  // not expanded further.
-  static constexpr std::uint32_t not_covered = UINT32_MAX;
-  std::uint32_t covered_by = not_covered;
+// The explored arena (its nodes and their sets): private to the solver,
+// read by strategy extraction and controller construction.
+struct SolvedArena;
 
-  GameNode(DiscreteId d, zones::DBM z)
-      : discrete(d),
-        zone(std::move(z)),
-        winning(zone.dimension()),
-        losing(zone.dimension()),
-        terminal(zone.dimension()),
-        violating(zone.dimension()) {}
+// One explored symbolic state as tests and diagnostics see it: a view into
+// the GameResult it came from, valid while that result lives.
+struct ExploredState {
+  DiscreteId discrete;
+  const zones::DBM& zone;            // delay-closed forward zone
+  const zones::Federation& winning;  // points of `zone` from which the controller wins
+  // On the fly only: a later node of the same discrete state whose zone
+  // includes this one's; its sets restricted to this zone are this node's.
+  std::optional<std::uint32_t> covered_by;
 };
 
 struct GameResult {
   bool winning = false;        // the initial state is winning for the controller
   bool decided_early = false;  // the on-the-fly search stopped before exploring everything
   ObjectiveKind kind = ObjectiveKind::reachability;
-  std::size_t states = 0;       // symbolic states (nodes) explored
-  std::size_t updates = 0;      // successful re-evaluations
-  std::vector<GameNode> nodes;  // node 0 is the initial state
+  std::size_t states = 0;   // symbolic states (nodes) explored
+  std::size_t updates = 0;  // successful re-evaluations
+  // Shared, never modified after solve: copies of a result read the same arena.
+  std::shared_ptr<const SolvedArena> arena;
   // Per discrete state and transition: where an uncontrollable transition is
   // forced and so acts as the controller's (docs/semantics.md).
   std::unordered_map<DiscreteId, std::vector<zones::Federation>> forced;
@@ -110,5 +86,8 @@ class StateLimitReached : public models::ResourceLimit {
 // Solves `objective` on `graph`. Throws StateLimitReached past max_states,
 // ModelError on run-time errors of the model.
 GameResult solve(ZoneGraph& graph, const Objective& objective, const SolverOptions& options = {});
+
+// Explored state n of `result` (0 is the initial state; n < result.states).
+ExploredState explored_state(const GameResult& result, std::uint32_t n);
 
 }  // namespace gotiga::solver::game
