@@ -10,9 +10,13 @@
 //   //NO_QUERY                                     an empty entry, kept as an
 //                                                  empty query so that numbering
 //                                                  matches the UPPAAL GUI's list
+//   // reach the goal                              // lines directly above a query
+//   E<> Main.goal                                  (no blank line between) are
+//                                                  its comment too
 //
 // Blank lines separate entries. A comment block with no query after it is
-// dropped with a warning.
+// dropped with a warning; // lines followed by a blank line are dropped silently
+// (they are how UPPAAL writes the file's header).
 
 #include <algorithm>
 #include <filesystem>
@@ -89,7 +93,10 @@ class QueryFileParser {
       formula_line(line, line_no, 0);
       return;
     }
-    if (t.empty()) return;
+    if (t.empty()) {
+      line_comment_lines_.clear();
+      return;
+    }
     if (t.substr(0, 2) == "/*") {
       if (has_comment_) diags_.warning(comment_origin_, "comment block without a query; ignored");
       comment_origin_ = at(line_no, indent);
@@ -115,8 +122,10 @@ class QueryFileParser {
         q.formula.origin = q.origin;
         take_comment(q);
         queries_.push_back(std::move(q));
+      } else if (!(line_no == 1 && t.substr(0, 25) == "//This file was generated")) {
+        line_comment_lines_.emplace_back(trim_view(t.substr(2)));
       }
-      return;  // other // lines are header comments
+      return;
     }
     formula_line(line.substr(indent), line_no, indent);
   }
@@ -140,6 +149,12 @@ class QueryFileParser {
       q.comment = std::move(comment_);
     else
       q.comment.origin = q.origin;
+    // A comment block and // lines above the same query are joined, the block first.
+    for (std::string& line : line_comment_lines_) {
+      if (!q.comment.text.empty()) q.comment.text += '\n';
+      q.comment.text += line;
+    }
+    line_comment_lines_.clear();
     has_comment_ = false;
     comment_ = {};
   }
@@ -180,6 +195,7 @@ class QueryFileParser {
   bool in_comment_ = false;
   bool has_comment_ = false;
   std::vector<std::string> comment_lines_;
+  std::vector<std::string> line_comment_lines_;  // // lines since the last blank line
   SourceLocation comment_origin_;
   models::Text comment_;
   bool in_formula_ = false;

@@ -219,3 +219,24 @@ TEST(CheckCommand, UnknownElementsAreNotesShownOnlyWithVerbose) {
   EXPECT_EQ(run_gotiga("convert " + path + " " + dir.file("out.xml")).exit_code, 0);
   EXPECT_NE(slurp(dir.file("out.xml")).find("<gizmo size=\"3\"/>"), std::string::npos);
 }
+
+TEST(ConvertCommand, LineCommentsAboveAQueryBecomeItsComment) {
+  TempDir dir;
+  const std::string model = dir.write("m.xml", small_model);
+  const std::string queries = dir.write("m.q",
+                                        "//This file was generated from UPPAAL 4.0.0\n\n"
+                                        "// B is reachable\n// (P moves once)\nE<> P.B\n\n"
+                                        "/*\nblock\n*/\n// and a line\nA[] true\n\n"
+                                        "// dropped: a blank line follows\n\nE<> P.A\n");
+  auto r = run_gotiga("convert " + model + " " + dir.file("out.xml") + " -p tiga017 --queries " + queries);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string q = slurp(dir.file("out.q"));
+  EXPECT_NE(q.find("/*\nB is reachable\n(P moves once)\n*/\nE<> P.B\n"), std::string::npos) << q;
+  EXPECT_NE(q.find("/*\nblock\nand a line\n*/\nA[] true\n"), std::string::npos) << q;
+  EXPECT_NE(q.find("/*\n\n*/\nE<> P.A\n"), std::string::npos) << q;
+  EXPECT_EQ(q.find("dropped"), std::string::npos) << q;
+  EXPECT_EQ(q.find("generated from UPPAAL"), std::string::npos) << q;
+  auto x = run_gotiga("convert " + model + " " + dir.file("out5.xml") + " --queries " + queries);
+  ASSERT_EQ(x.exit_code, 0) << x.err;
+  EXPECT_NE(slurp(dir.file("out5.xml")).find("B is reachable"), std::string::npos);
+}
