@@ -3,7 +3,9 @@
 // satisfied." / "Property is NOT satisfied." per query (as UPPAAL does), with
 // statistics and, on request, a diagnostic trace. Exit 0 if every checked
 // query holds, 1 if one does not, 2 on bad input (model errors, refused
-// queries), 3 on a resource limit.
+// queries), 3 on a resource limit. Timed-game (`control:`) queries are left
+// to `gotiga solve` with a warning saying so; they do not change the exit code
+// unless they are all there is to answer (then 2: nothing was checked).
 
 #include <spdlog/spdlog.h>
 
@@ -12,6 +14,7 @@
 #include <string>
 
 #include "gotiga/cli/command.hpp"
+#include "gotiga/cli/diagnostic_output.hpp"
 #include "gotiga/cli/limit_options.hpp"
 #include "gotiga/cli/logging.hpp"
 #include "gotiga/cli/model_input.hpp"
@@ -68,11 +71,23 @@ int run_verify(const po::variables_map& vm) {
   if (vm.count("query")) number = vm["query"].as<int>();
   const std::vector<const lang::CheckedQuery*> selected = select_queries(*checked, number, model);
 
-  bool any_false = false, any_limit = false, any_refused = false;
+  bool any_false = false, any_limit = false, any_refused = false, any_checked = false;
   std::vector<report::QueryOutcome> outcomes;
   for (const auto* q : selected) {
     report::QueryOutcome o;
     o.query = q;
+    if (lang::is_control_query(q->kind)) {
+      o.status = "needs_solve";
+      o.message = std::string("'") + lang::query_kind_name(q->kind) +
+                  "' is a timed-game query, answered by `gotiga solve " + model +
+                  (query_path.empty() ? "" : " " + query_path) + " --query " + std::to_string(q->index + 1) +
+                  "`";
+      print_diagnostics({models::Diagnostic{models::Severity::warning, q->where, o.message}});
+      if (!json) std::cout << report::outcome_text(o, with_trace);
+      outcomes.push_back(std::move(o));
+      continue;
+    }
+    any_checked = true;
     spdlog::info("verifying query {}: {}", q->index + 1, models::one_line(q->formula));
     try {
       const std::clock_t cpu_start = std::clock();
@@ -95,10 +110,12 @@ int run_verify(const po::variables_map& vm) {
     if (!json) std::cout << report::outcome_text(o, with_trace);
     outcomes.push_back(std::move(o));
   }
-  const int code = any_limit     ? exit_internal
-                   : any_refused ? exit_bad_input
-                   : any_false   ? exit_not_satisfied
-                                 : exit_success;
+  // Only control queries selected: nothing was checked, and exit 0 would read as "all hold".
+  const bool nothing_checked = !any_checked && !outcomes.empty();
+  const int code = any_limit                        ? exit_internal
+                   : any_refused || nothing_checked ? exit_bad_input
+                   : any_false                      ? exit_not_satisfied
+                                                    : exit_success;
   if (json) {
     std::vector<std::string> objects;
     for (const auto& o : outcomes) objects.push_back(report::outcome_json(o));

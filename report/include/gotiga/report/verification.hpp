@@ -13,7 +13,7 @@ namespace gotiga::report {
 
 struct QueryOutcome {
   const models::language::CheckedQuery* query = nullptr;
-  std::string status;  // satisfied, not_satisfied, limit, refused, error
+  std::string status;  // satisfied, not_satisfied, limit, refused, needs_solve (a control: query), error
   std::string message;
   solver::CheckResult result;
   double cpu_seconds = 0;  // result.statistics.seconds is wall-clock time
