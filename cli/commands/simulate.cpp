@@ -104,7 +104,7 @@ int simulate(const po::variables_map& vm) {
 const CommandRegistrar registrar{Command{
     "simulate",
     "play the synthesised strategy against a random environment and check every run (objective, MTL, Golog)",
-    "gotiga simulate (MODEL.xml [--query N] | [--program P.golog] --platform R.xml [--platform ...] "
+    "gotiga simulate (MODEL.xml [--query N] | [--program P.golog] [--platform R.xml ...] (one or both) "
     "[--constraints C.mtl] [--goal PRED]) [--runs N] [--seed S] [--max-steps K] [--show K [--all-steps]] "
     "[--json]",
     [](po::options_description& options, po::positional_options_description& positional) {

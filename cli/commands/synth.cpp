@@ -220,7 +220,7 @@ int run_synth(const po::variables_map& vm) {
 
 const CommandRegistrar registrar{Command{
     "synth", "synthesise a controller: Golog program + platform TA + MTL constraints (the main job)",
-    "gotiga synth [--program P.golog] --platform R.xml [--platform R2.xml ...] [--constraints C.mtl] "
+    "gotiga synth [--program P.golog] [--platform R.xml ...] (one or both) [--constraints C.mtl] "
     "[--goal PRED] [-o GAME.xml] [--controller CTRL.xml] [--recheck] [--strategy text|json|dot] [--dot DIR] "
     "[--obligations K] [--json]",
     [](po::options_description& options, po::positional_options_description&) {

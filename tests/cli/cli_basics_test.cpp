@@ -36,3 +36,16 @@ TEST(Cli, NoCommandExitsTwo) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("no command given"), std::string::npos) << r.err;
 }
+
+// A synthesis game needs a program, a platform or both: the usage line may
+// mark neither as required.
+TEST(Cli, SynthAndSimulateUsageMarkNeitherProgramNorPlatformRequired) {
+  for (const char* command : {"synth", "simulate"}) {
+    auto r = run_gotiga(std::string(command) + " --help");
+    EXPECT_EQ(r.exit_code, 0) << command;
+    const std::string usage = r.out.substr(0, r.out.find(":\n"));
+    EXPECT_NE(usage.find("[--program P.golog] [--platform R.xml ...] (one or both)"), std::string::npos)
+        << usage;
+    EXPECT_EQ(usage.find("] --platform"), std::string::npos) << usage;
+  }
+}
