@@ -18,6 +18,7 @@
 #include "gotiga/importers/uppaal_xml.hpp"
 #include "gotiga/models/file_io.hpp"
 #include "gotiga/models/nesting.hpp"
+#include "gotiga/models/spelling.hpp"
 #include "gotiga/models/uppaal_names.hpp"
 
 namespace gotiga::importers {
@@ -407,6 +408,7 @@ class Reader {
       if (rule != rules.end() && rule->repeatable) index = ++name_counts[name];
       std::string path = child_path(parent_path, c, index);
       if (rule == rules.end()) {
+        warn_if_misspelt(c, path, rules);
         unknown(c, path);
         continue;
       }
@@ -435,12 +437,31 @@ class Reader {
     keep.push_back({outer_xml(c)});
   }
 
-  std::vector<models::OpaqueAttribute> other_attributes(const pugi::xml_node& n,
+  // An unknown element that is a near miss of a known one (<transiton>) is
+  // probably meant as it: a warning, since kept-but-unread it changes the model.
+  void warn_if_misspelt(const pugi::xml_node& c, const std::string& path,
+                        const std::vector<ChildRule>& rules) {
+    std::vector<std::string_view> known;
+    for (const ChildRule& r : rules) known.push_back(r.name);
+    if (auto meant = models::closest_name(c.name(), known))
+      diags_.warning(where(c, path), "unknown element <" + std::string(c.name()) + "> in <" +
+                                         c.parent().name() + ">: did you mean <" + *meant +
+                                         ">? It is not interpreted (kept for round trip)");
+  }
+
+  // Unknown attributes are kept for round trip; a near miss of a known one
+  // (controlable="false") is warned about, as the known one's default applies.
+  std::vector<models::OpaqueAttribute> other_attributes(const pugi::xml_node& n, const std::string& path,
                                                         std::initializer_list<std::string_view> known) {
     std::vector<models::OpaqueAttribute> result;
     for (pugi::xml_attribute a = n.first_attribute(); a; a = a.next_attribute()) {
       std::string_view name = a.name();
-      if (std::find(known.begin(), known.end(), name) == known.end()) result.push_back({a.name(), a.value()});
+      if (std::find(known.begin(), known.end(), name) != known.end()) continue;
+      result.push_back({a.name(), a.value()});
+      if (auto meant = models::closest_name(name, known))
+        diags_.warning(where(n, path), "unknown attribute " + std::string(name) + "=\"" + a.value() +
+                                           "\" on <" + n.name() + ">: did you mean " + *meant +
+                                           "? It is not interpreted (kept for round trip)");
     }
     return result;
   }
@@ -451,7 +472,7 @@ class Reader {
     static const std::vector<ChildRule> rules = {
         {"imports", false},       {"declaration", false}, {"template", true}, {"lsc", true},
         {"instantiation", false}, {"system", false},      {"queries", false}};
-    network.extra_attributes = other_attributes(nta, {});
+    network.extra_attributes = other_attributes(nta, path, {});
     warn_stray_text(nta, path);
     bool have_system = false;
     walk_children(
@@ -551,7 +572,7 @@ class Reader {
     models::Template t;
     t.origin = where(tpl, path);
     t.name.origin = t.origin;
-    t.extra_attributes = other_attributes(tpl, {});
+    t.extra_attributes = other_attributes(tpl, path, {});
     warn_stray_text(tpl, path);
     bool have_name = false;
     bool have_init = false;
@@ -663,7 +684,7 @@ class Reader {
       register_id(l.id, l.origin);
     l.position = position(loc, path);
     l.color = loc.attribute("color").value();
-    l.extra_attributes = other_attributes(loc, {"id", "x", "y", "color"});
+    l.extra_attributes = other_attributes(loc, path, {"id", "x", "y", "color"});
     // Absent labels keep an empty origin: copying the element's location into
     // each of them would dominate the import time of large models.
     std::set<std::string> seen;
@@ -772,7 +793,7 @@ class Reader {
     }
     if (pugi::xml_attribute a = tr.attribute("action")) e.action = a.value();
     e.color = tr.attribute("color").value();
-    e.extra_attributes = other_attributes(tr, {"id", "controllable", "action", "color"});
+    e.extra_attributes = other_attributes(tr, path, {"id", "controllable", "action", "color"});
     warn_stray_text(tr, path);
     bool have_source = false, have_target = false;
     std::set<std::string> seen;

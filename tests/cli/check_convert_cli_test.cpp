@@ -240,3 +240,28 @@ TEST(ConvertCommand, LineCommentsAboveAQueryBecomeItsComment) {
   ASSERT_EQ(x.exit_code, 0) << x.err;
   EXPECT_NE(slurp(dir.file("out5.xml")).find("B is reachable"), std::string::npos);
 }
+
+TEST(CheckCommand, MisspeltAttributesAndElementsThatChangeMeaningAreWarnedAbout) {
+  TempDir dir;
+  std::string model = small_model;
+  // controlable="false": the edge would silently stay the controller's.
+  model.replace(model.find("<transition>"), 12, "<transition controlable=\"false\">");
+  model.replace(model.find("</template>"), 11,
+                "<transiton><source ref=\"id1\"/><target ref=\"id0\"/></transiton></template>");
+  const std::string path = dir.write("typo.xml", model);
+  auto r = run_gotiga("check " + path);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: unknown attribute controlable=\"false\" on <transition>: did you mean "
+                       "controllable?"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("warning: unknown element <transiton> in <template>: did you mean <transition>?"),
+            std::string::npos)
+      << r.err;
+  // Unknown names that are no near miss stay quiet notes.
+  std::string other = small_model;
+  other.replace(other.find("<transition>"), 12, "<transition tag=\"a\">");
+  auto quiet = run_gotiga("check " + dir.write("other.xml", other));
+  EXPECT_EQ(quiet.exit_code, 0);
+  EXPECT_EQ(quiet.err.find("warning"), std::string::npos) << quiet.err;
+}
