@@ -219,3 +219,49 @@ TEST(CheckCommand, UnknownElementsAreNotesShownOnlyWithVerbose) {
   EXPECT_EQ(run_gotiga("convert " + path + " " + dir.file("out.xml")).exit_code, 0);
   EXPECT_NE(slurp(dir.file("out.xml")).find("<gizmo size=\"3\"/>"), std::string::npos);
 }
+
+TEST(ConvertCommand, LineCommentsAboveAQueryBecomeItsComment) {
+  TempDir dir;
+  const std::string model = dir.write("m.xml", small_model);
+  const std::string queries = dir.write("m.q",
+                                        "//This file was generated from UPPAAL 4.0.0\n\n"
+                                        "// B is reachable\n// (P moves once)\nE<> P.B\n\n"
+                                        "/*\nblock\n*/\n// and a line\nA[] true\n\n"
+                                        "// dropped: a blank line follows\n\nE<> P.A\n");
+  auto r = run_gotiga("convert " + model + " " + dir.file("out.xml") + " -p tiga017 --queries " + queries);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string q = slurp(dir.file("out.q"));
+  EXPECT_NE(q.find("/*\nB is reachable\n(P moves once)\n*/\nE<> P.B\n"), std::string::npos) << q;
+  EXPECT_NE(q.find("/*\nblock\nand a line\n*/\nA[] true\n"), std::string::npos) << q;
+  EXPECT_NE(q.find("/*\n\n*/\nE<> P.A\n"), std::string::npos) << q;
+  EXPECT_EQ(q.find("dropped"), std::string::npos) << q;
+  EXPECT_EQ(q.find("generated from UPPAAL"), std::string::npos) << q;
+  auto x = run_gotiga("convert " + model + " " + dir.file("out5.xml") + " --queries " + queries);
+  ASSERT_EQ(x.exit_code, 0) << x.err;
+  EXPECT_NE(slurp(dir.file("out5.xml")).find("B is reachable"), std::string::npos);
+}
+
+TEST(CheckCommand, MisspeltAttributesAndElementsThatChangeMeaningAreWarnedAbout) {
+  TempDir dir;
+  std::string model = small_model;
+  // controlable="false": the edge would silently stay the controller's.
+  model.replace(model.find("<transition>"), 12, "<transition controlable=\"false\">");
+  model.replace(model.find("</template>"), 11,
+                "<transiton><source ref=\"id1\"/><target ref=\"id0\"/></transiton></template>");
+  const std::string path = dir.write("typo.xml", model);
+  auto r = run_gotiga("check " + path);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: unknown attribute controlable=\"false\" on <transition>: did you mean "
+                       "controllable?"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("warning: unknown element <transiton> in <template>: did you mean <transition>?"),
+            std::string::npos)
+      << r.err;
+  // Unknown names that are no near miss stay quiet notes.
+  std::string other = small_model;
+  other.replace(other.find("<transition>"), 12, "<transition tag=\"a\">");
+  auto quiet = run_gotiga("check " + dir.write("other.xml", other));
+  EXPECT_EQ(quiet.exit_code, 0);
+  EXPECT_EQ(quiet.err.find("warning"), std::string::npos) << quiet.err;
+}
