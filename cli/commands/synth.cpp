@@ -165,12 +165,12 @@ int run_synth(const po::variables_map& vm) {
   if (limit.empty()) exactness = synthesis::decide_exactness(g, result.winning, options.solver.max_states);
   const bool k_given = !vm["obligations"].defaulted();
   // What to tell the user about K when a lost verdict may be due to it.
-  const std::string raise_k =
-      exactness && !result.winning && exactness->status != synthesis::Exactness::Status::exact
-          ? "the verdict 'no controller' is not final: raise K with --obligations " +
-                std::to_string(2 * exactness->obligations) +
-                " (K = " + std::to_string(exactness->obligations) + (k_given ? "" : ", the default") + ")"
-          : "";
+  const std::string raise_k = exactness && !exactness->verdict_is_final(result.winning)
+                                  ? "the verdict 'no controller' is not final: raise K with --obligations " +
+                                        std::to_string(2 * exactness->obligations) +
+                                        " (K = " + std::to_string(exactness->obligations) +
+                                        (k_given ? "" : ", the default") + ")"
+                                  : "";
   // A loss that more obligations might turn into a win is no verdict: like a
   // state limit, it is undecided (exit 3), and the message names the flag.
   if (!raise_k.empty())

@@ -95,7 +95,6 @@ SynthText synth_text(const SynthReport& report) {
     out << "exactness   " << e->summary() << ": " << e->reason
         << " (obligations per window operator: K = " << e->obligations
         << (report.obligations_default ? ", the default" : "") << ")\n";
-  if (!report.advice.empty() && limit.empty()) out << "            " << report.advice << "\n";
   char timing[160];
   std::snprintf(timing, sizeof timing,
                 "time        %.3f s (unfold %.3f, compose %.3f, solve %.3f), peak memory %ld KiB\n",

@@ -29,7 +29,7 @@ struct SynthReport {
   // Bounded-obligation observers: whether the verdict is exact (null: not decided).
   const synthesis::Exactness* exactness = nullptr;
   bool obligations_default = true;  // K was not given
-  std::string advice;               // non-empty: the verdict is not final, how to make it so
+  std::string advice;  // JSON: non-empty when the verdict is not final (the text says so as UNDECIDED)
 };
 
 std::string synth_json(const SynthReport& report, int exit_code);

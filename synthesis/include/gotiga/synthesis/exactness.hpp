@@ -24,6 +24,9 @@ struct Exactness {
   // "exact", "sound with K = 2; overflow reachable", "unknown (...)".
   [[nodiscard]] std::string summary() const;
   [[nodiscard]] const char* status_name() const;  // "exact", "overflow_reachable", "unknown"
+  // Whether the game's verdict stands: a win always does (an overflow is a
+  // violation), a loss only when no play can overflow.
+  [[nodiscard]] bool verdict_is_final(bool winning) const { return winning || status == Status::exact; }
 };
 
 // `winning`: the game's verdict. A winning strategy never reaches an overflow
