@@ -139,3 +139,21 @@ TEST(VerifiedController, AnIndependentCheckDecidesTheStatus) {
   EXPECT_EQ(r.status, "failed");
   EXPECT_EQ(r.text, "Re-verification: FAILED: constraints (fresh observers): deliberately failed");
 }
+
+// verify_controller re-checks the closed loop with the system that building
+// it type-checked: a strategy whose take rule is removed (the controller
+// waits at x == 1 with nothing to do) still fails, with the recheck's reason.
+TEST(VerifiedController, ARemovedTakeRuleFails) {
+  auto m = load_text(make_xml("", {closed_interval_game()}, "system P;"), {"control: A<> P.Goal"});
+  ASSERT_FALSE(m->diagnostics.has_errors()) << diagnostics_text(m->diagnostics);
+  SolvedGame g = solve_game(*m, 0);
+  ASSERT_TRUE(g.result.winning);
+  game::Strategy strategy = game::extract_strategy(*g.graph, g.result);
+  for (auto& state : strategy.states)
+    std::erase_if(state.rules, [](const game::StrategyRule& rule) { return rule.transition.has_value(); });
+  const game::VerifiedController v =
+      game::verify_controller(*g.graph, g.result, strategy, game::objective_of(m->queries[0]), {});
+  EXPECT_EQ(v.status, Status::failed);
+  EXPECT_FALSE(v.recheck.reason.empty());
+  EXPECT_FALSE(v.recheck.checks.empty());
+}

@@ -7,6 +7,7 @@
 #include <optional>
 #include <set>
 
+#include "checked_closed_loop.hpp"
 #include "controller_plant.hpp"
 #include "game/game_node.hpp"
 #include "gotiga/models/text.hpp"
@@ -109,7 +110,7 @@ class Builder {
         system_(graph.system()),
         dimension_(graph.dimension()) {}
 
-  ClosedLoop build();
+  CheckedClosedLoop build();
 
  private:
   std::string state_test(DiscreteId d) const;
@@ -911,7 +912,7 @@ void Builder::copy_controllable_moves(const Plan& plan) {
   }
 }
 
-ClosedLoop Builder::build() {
+CheckedClosedLoop Builder::build() {
   if (strategy_.player != Strategy::Player::controller || !result_.winning)
     throw ControllerRefused("no controller to export: the controller cannot win this game");
   if (strategy_.kind != objective_.kind)
@@ -1086,9 +1087,12 @@ ClosedLoop Builder::build() {
   loop.strategy_states = strategy_.states.size();
 
   // The closed loop must be a valid model: anything the instrumentation did
-  // not foresee is refused here rather than exported.
+  // not foresee is refused here rather than exported. The re-check reuses
+  // the checked system (of a copy of the network, which stays put).
+  auto checked_network = std::make_shared<const models::Network>(net);
   models::Diagnostics diagnostics;
-  lang::CheckedSystem checked = lang::check_network(net, diagnostics);
+  auto system = std::make_shared<lang::CheckedSystem>(lang::check_network(*checked_network, diagnostics));
+  const lang::CheckedSystem& checked = *system;
   if (diagnostics.has_errors()) {
     std::string first;
     for (const auto& d : diagnostics.all())
@@ -1102,15 +1106,21 @@ ClosedLoop Builder::build() {
   for (std::size_t k = 0; k < system_.processes.size(); ++k)
     if (checked.processes[k].name != system_.processes[k].name)
       refuse("process " + system_.processes[k].name + " is numbered differently in the closed loop");
-  return loop;
+  return {std::move(loop), std::move(checked_network), std::move(system)};
 }
 
 }  // namespace
 
-ClosedLoop build_controller(ZoneGraph& graph, const GameResult& result, const Strategy& strategy,
-                            const Objective& objective, const ControllerOptions& options) {
+CheckedClosedLoop build_checked_controller(ZoneGraph& graph, const GameResult& result,
+                                           const Strategy& strategy, const Objective& objective,
+                                           const ControllerOptions& options) {
   Builder builder(graph, result, strategy, objective, options);
   return builder.build();
+}
+
+ClosedLoop build_controller(ZoneGraph& graph, const GameResult& result, const Strategy& strategy,
+                            const Objective& objective, const ControllerOptions& options) {
+  return build_checked_controller(graph, result, strategy, objective, options).loop;
 }
 
 }  // namespace gotiga::solver::game

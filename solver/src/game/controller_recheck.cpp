@@ -6,6 +6,7 @@
 #include <optional>
 #include <unordered_map>
 
+#include "checked_closed_loop.hpp"
 #include "gotiga/models/language/checked_system.hpp"
 #include "gotiga/solver/checker/model_checker.hpp"
 #include "gotiga/solver/game/controller.hpp"
@@ -215,17 +216,28 @@ SearchOutcome search_before_goal(const lang::CheckedSystem& system, const lang::
 
 RecheckResult recheck(const ClosedLoop& loop, const RecheckOptions& options) {
   const auto start = std::chrono::steady_clock::now();
+  models::Diagnostics diagnostics;
+  lang::CheckedSystem system = lang::check_network(loop.network, diagnostics);
+  if (diagnostics.has_errors()) {
+    RecheckResult result;
+    result.reason = "the closed loop does not type-check: " + first_error(diagnostics);
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+  }
+  RecheckResult result = recheck_checked(loop, system, options);
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+RecheckResult recheck_checked(const ClosedLoop& loop, lang::CheckedSystem& system,
+                              const RecheckOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
   RecheckResult result;
   auto finish = [&]() {
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;
   };
   models::Diagnostics diagnostics;
-  lang::CheckedSystem system = lang::check_network(loop.network, diagnostics);
-  if (diagnostics.has_errors()) {
-    result.reason = "the closed loop does not type-check: " + first_error(diagnostics);
-    return finish();
-  }
   std::vector<models::Query> queries;
   std::vector<std::size_t> compiled_index(loop.queries.size(), 0);
   for (std::size_t k = 0; k < loop.queries.size(); ++k) {

@@ -1,5 +1,6 @@
 #include "gotiga/solver/game/verified_controller.hpp"
 
+#include "checked_closed_loop.hpp"
 #include "gotiga/models/stopwatch.hpp"
 
 namespace gotiga::solver::game {
@@ -10,16 +11,23 @@ VerifiedController verify_controller(ZoneGraph& graph, const GameResult& result,
   VerifiedController answer;
   if (!result.winning) return answer;
   const auto export_start = std::chrono::steady_clock::now();
+  // Each closed loop is type-checked once, by build_checked_controller; the
+  // recheck uses that checked system.
+  CheckedClosedLoop built;
   try {
-    answer.loop = build_controller(graph, result, strategy, objective);
+    built = build_checked_controller(graph, result, strategy, objective, {});
   } catch (const ControllerRefused& e) {
     answer.status = VerifiedController::Status::refused;
     answer.refusal = e.what();
     return answer;
   }
   answer.export_seconds = models::seconds_since(export_start);
+  auto rebuild_and_recheck = [&](const ControllerOptions& variant) {
+    built = build_checked_controller(graph, result, strategy, objective, variant);
+    return recheck_checked(built.loop, *built.system, options);
+  };
   RecheckResult& r = answer.recheck;
-  r = recheck(answer.loop, options);
+  r = recheck_checked(built.loop, *built.system, options);
   // The recheck judges every encoding: where the moves taken early at open
   // starts close a zero-time cycle, build without them; where the strategy
   // must act inside an open time interval, re-verify the closed loop with
@@ -29,15 +37,14 @@ VerifiedController verify_controller(ZoneGraph& graph, const GameResult& result,
   if (r.status == Status::failed || r.status == Status::refused) {
     variant.take_at_open_starts = false;
     answer.rebuilds.push_back("rebuilt without moves taken early at open starts (" + r.reason + ")");
-    answer.loop = build_controller(graph, result, strategy, objective, variant);
-    r = recheck(answer.loop, options);
+    r = rebuild_and_recheck(variant);
   }
   if (r.status == Status::refused) {
     variant.strict_invariants = true;
     answer.rebuilds.push_back("rebuilt with strict invariants (" + r.reason + ")");
-    answer.loop = build_controller(graph, result, strategy, objective, variant);
-    r = recheck(answer.loop, options);
+    r = rebuild_and_recheck(variant);
   }
+  answer.loop = std::move(built.loop);
   if (r.passed() && independent_check) {
     try {
       answer.independent = independent_check(answer.loop);

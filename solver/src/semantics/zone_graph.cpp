@@ -449,6 +449,9 @@ void ZoneGraph::compute_transitions(DiscreteId state, DiscreteInfo& inf, std::ve
     dispatch_->candidates(p, locs[p], source_variables.data(), leaving);
     for (const std::uint32_t e : leaving) {
       const auto& edge = proc.edges[e];
+      // While some process is committed, an internal edge of another process
+      // cannot fire (emit drops it): its guard need not be evaluated.
+      if (inf.committed && !proc_committed && edge.sync.direction == Dir::none) continue;
       std::vector<std::int32_t> bindings(static_cast<std::size_t>(edge.binding_count), 0);
       for (const auto& s : edge.selections) bindings[static_cast<std::size_t>(s.binding)] = s.lower;
       bool empty_range = false;
