@@ -1,7 +1,6 @@
 #include "gotiga/solver/semantics/discrete_store.hpp"
 
 #include <algorithm>
-#include <cstring>
 
 namespace gotiga::solver {
 
@@ -10,18 +9,25 @@ DiscreteStore::DiscreteStore(std::size_t location_count, std::size_t variable_co
       width_(location_count + variable_count),
       // Blocks of about a megabyte.
       rows_per_block_(std::max<std::size_t>(1, (std::size_t{1} << 18) / std::max<std::size_t>(1, width_))),
-      table_(64, 0) {
-  scratch_.resize(width_);
-}
+      table_(64, 0) {}
 
-std::size_t DiscreteStore::hash_of(const std::int32_t* row) const {
-  std::uint64_t h = 0x9e3779b97f4a7c15ULL;
-  for (std::size_t k = 0; k < width_; ++k) {
-    h ^= static_cast<std::uint32_t>(row[k]);
+namespace {
+
+constexpr std::uint64_t hash_start = 0x9e3779b97f4a7c15ULL;
+
+std::uint64_t hash_more(std::uint64_t h, std::span<const std::int32_t> values) {
+  for (const std::int32_t v : values) {
+    h ^= static_cast<std::uint32_t>(v);
     h *= 0x100000001b3ULL;
     h ^= h >> 29;
   }
-  return static_cast<std::size_t>(h);
+  return h;
+}
+
+}  // namespace
+
+std::size_t DiscreteStore::hash_of(const std::int32_t* row) const {
+  return static_cast<std::size_t>(hash_more(hash_start, {row, width_}));
 }
 
 void DiscreteStore::grow() {
@@ -37,15 +43,16 @@ void DiscreteStore::grow() {
 
 DiscreteId DiscreteStore::intern(std::span<const std::int32_t> locations,
                                  std::span<const std::int32_t> variables, bool* inserted) {
-  std::copy(locations.begin(), locations.end(), scratch_.begin());
-  std::copy(variables.begin(), variables.end(),
-            scratch_.begin() + static_cast<std::ptrdiff_t>(location_count_));
+  // Hashed and compared in place (the row is copied only when it is new):
+  // the same hash as hash_of of the stored row.
   if ((count_ + 1) * 2 > table_.size()) grow();
   const std::size_t mask = table_.size() - 1;
-  std::size_t slot = hash_of(scratch_.data()) & mask;
+  std::size_t slot = static_cast<std::size_t>(hash_more(hash_more(hash_start, locations), variables)) & mask;
   while (table_[slot] != 0) {
     const std::size_t id = table_[slot] - 1;
-    if (width_ == 0 || std::memcmp(row(static_cast<DiscreteId>(id)), scratch_.data(), width_ * 4) == 0) {
+    const std::int32_t* stored = row(static_cast<DiscreteId>(id));
+    if (std::equal(locations.begin(), locations.end(), stored) &&
+        std::equal(variables.begin(), variables.end(), stored + location_count_)) {
       if (inserted) *inserted = false;
       return static_cast<DiscreteId>(id);
     }
@@ -54,7 +61,8 @@ DiscreteId DiscreteStore::intern(std::span<const std::int32_t> locations,
   if (count_ % rows_per_block_ == 0)
     blocks_.push_back(
         std::make_unique_for_overwrite<std::int32_t[]>(rows_per_block_ * std::max<std::size_t>(1, width_)));
-  std::copy(scratch_.begin(), scratch_.end(), blocks_.back().get() + (count_ % rows_per_block_) * width_);
+  std::int32_t* target = blocks_.back().get() + (count_ % rows_per_block_) * width_;
+  std::copy(variables.begin(), variables.end(), std::copy(locations.begin(), locations.end(), target));
   table_[slot] = static_cast<std::uint32_t>(count_ + 1);
   if (inserted) *inserted = true;
   return static_cast<DiscreteId>(count_++);

@@ -47,7 +47,6 @@ class DiscreteStore {
   std::size_t rows_per_block_;
   std::vector<std::unique_ptr<std::int32_t[]>> blocks_;
   std::vector<std::uint32_t> table_;  // open addressing: id + 1, 0 = free
-  std::vector<std::int32_t> scratch_;
 };
 
 }  // namespace gotiga::solver
