@@ -78,6 +78,7 @@ int simulate(const po::variables_map& vm) {
   game::check_game_restrictions(*system);
 
   game::SolvedQuery solved = game::solve_query(*system, *query, game_query_options(vm));
+  if (const auto& limit = solved.result.limit) throw models::ResourceLimit(limit->message, limit->kind);
   synthesis::RunChecker* run_checker = checker ? &*checker : nullptr;
   const report::SimulationContext context{
       *solved.graph, *query,         synth ? &*synth : nullptr, run_checker,

@@ -18,6 +18,7 @@
 #include "gotiga/cli/logging.hpp"
 #include "gotiga/cli/model_input.hpp"
 #include "gotiga/exporters/uppaal_xml.hpp"
+#include "gotiga/models/stopwatch.hpp"
 #include "gotiga/models/text.hpp"
 #include "gotiga/report/query_answer.hpp"
 #include "gotiga/report/strategy.hpp"
@@ -45,10 +46,16 @@ Answer solve_control(const lang::CheckedSystem& system, const lang::CheckedQuery
     const SolveProgress progress(options, true);
     return game::solve_query(system, query, options);
   }();
-  solver::ZoneGraph& graph = *solved.graph;
   const game::GameResult& result = solved.result;
-  answer.status = result.winning ? "satisfied" : "not_satisfied";
   answer.states = result.states;
+  if (result.limit) {
+    answer.status = "limit";
+    answer.message = with_limit_option(result.limit->message, result.limit->kind);
+    answer.seconds = models::seconds_since(start);
+    return answer;
+  }
+  solver::ZoneGraph& graph = *solved.graph;
+  answer.status = result.winning ? "satisfied" : "not_satisfied";
   if (!strategy_format.empty() || controller.recheck) {
     game::Strategy strategy = game::extract_strategy(graph, result);
     if (strategy_format == "text") answer.strategy_text = report::strategy_text(graph, strategy);
@@ -62,7 +69,7 @@ Answer solve_control(const lang::CheckedSystem& system, const lang::CheckedQuery
       answer.controller_json = std::move(report.json);
     }
   }
-  answer.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  answer.seconds = models::seconds_since(start);
   return answer;
 }
 
@@ -77,8 +84,7 @@ Answer check_plain(const lang::CheckedSystem& system, const lang::CheckedQuery& 
   answer.states = result.statistics.stored;
   answer.seconds = result.statistics.seconds;
   answer.status = report::verdict_status(result.verdict);
-  if (result.verdict == solver::Verdict::limit_reached)
-    answer.message = with_limit_option(result.message, result.limit);
+  if (result.limit) answer.message = with_limit_option(result.limit->message, result.limit->kind);
   return answer;
 }
 
@@ -118,7 +124,6 @@ int run_solve(const po::variables_map& vm) {
     Answer answer;
     answer.query = q;
     const std::clock_t cpu_start = std::clock();
-    const auto wall_start = std::chrono::steady_clock::now();
     try {
       if (lang::is_control_query(q->kind)) {
         if (!restrictions_checked) {
@@ -137,11 +142,6 @@ int run_solve(const po::variables_map& vm) {
       answer.status = "refused";
       answer.message = model_error_text(e);
       answer.error_line = model_error_diagnostic(e).format();
-    } catch (const game::StateLimitReached& e) {
-      answer.status = "limit";
-      answer.message = with_limit_option(e.what(), e.kind());
-      answer.states = e.states();
-      answer.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     } catch (const models::ResourceLimit& e) {
       answer.status = "limit";
       answer.message = with_limit_option(e.what(), e.kind());

@@ -105,14 +105,12 @@ int run_synth(const po::variables_map& vm) {
   game::SolvedQuery solved;
   // Past --max-states the game is undecided: the report says so, with the
   // states stored by then (exit 3).
-  std::string limit;
-  try {
+  {
     const SolveProgress progress(options, !json);
     solved = game::solve_query(g.system(), g.objective(), options);
-  } catch (const game::StateLimitReached& e) {
-    limit = with_limit_option(e.what(), e.kind());
-    solved.result.states = e.states();
   }
+  std::string limit;
+  if (solved.result.limit) limit = with_limit_option(solved.result.limit->message, solved.result.limit->kind);
   const double solve_seconds = models::seconds_since(solve_start);
   solver::ZoneGraph* graph = solved.graph.get();  // null when the game is undecided
   const game::GameResult& result = solved.result;

@@ -37,9 +37,9 @@ int run_verify(const po::variables_map& vm) {
   solver::CheckOptions options;
   const std::string order = vm["order"].as<std::string>();
   if (order == "bfs") {
-    options.order = solver::SearchOrder::bfs;
+    options.order = solver::SearchOrder::breadth_first;
   } else if (order == "dfs") {
-    options.order = solver::SearchOrder::dfs;
+    options.order = solver::SearchOrder::depth_first;
   } else {
     throw models::InputError({}, "--order must be bfs or dfs, not '" + order + "'");
   }
@@ -96,8 +96,8 @@ int run_verify(const po::variables_map& vm) {
       if (options.progress) std::cerr << report::progress_line_clear() << std::flush;
       o.status = report::verdict_status(o.result.verdict);
       any_false |= o.result.verdict == solver::Verdict::not_satisfied;
-      if (o.result.verdict == solver::Verdict::limit_reached) {
-        o.message = with_limit_option(o.result.message, o.result.limit);
+      if (o.result.limit) {
+        o.message = with_limit_option(o.result.limit->message, o.result.limit->kind);
         any_limit = true;
       }
     } catch (const solver::ModelError& e) {

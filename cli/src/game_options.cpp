@@ -24,9 +24,9 @@ solver::game::QueryOptions game_query_options(const po::variables_map& vm) {
   if (vm.count("order")) {
     const auto order = vm["order"].as<std::string>();
     if (order == "bfs")
-      options.solver.forward_order = game::SearchOrder::breadth_first;
+      options.solver.forward_order = solver::SearchOrder::breadth_first;
     else if (order == "dfs")
-      options.solver.forward_order = game::SearchOrder::depth_first;
+      options.solver.forward_order = solver::SearchOrder::depth_first;
     else
       throw models::InputError({}, "--order must be bfs or dfs, not '" + order + "'");
   }
@@ -56,10 +56,9 @@ std::string strategy_format(const po::variables_map& vm) {
 SolveProgress::SolveProgress(game::QueryOptions& options, bool enabled) {
   if (!enabled || !stderr_is_terminal()) return;
   shown_ = true;
-  options.solver.progress = [start = std::chrono::steady_clock::now()](std::size_t states,
-                                                                       std::size_t waiting) {
-    std::cerr << "\r  states " << states << ", waiting " << waiting << ", "
-              << static_cast<long>(models::seconds_since(start)) << " s   " << std::flush;
+  options.solver.progress = [](const solver::Progress& p) {
+    std::cerr << "\r  states " << p.explored << ", waiting " << p.waiting << ", "
+              << static_cast<long>(p.seconds) << " s   " << std::flush;
   };
 }
 

@@ -55,7 +55,7 @@ Exactness decide_exactness(Game& game, bool winning, std::size_t max_states) {
   const solver::CheckResult r = solver::check_query(game.system(), checked.at(0), options);
   if (r.verdict == solver::Verdict::limit_reached) {
     e.status = Exactness::Status::unknown;
-    e.reason = "the search for a reachable overflow stopped at its state limit: " + r.message;
+    e.reason = "the search for a reachable overflow stopped at its state limit: " + r.limit->message;
   } else if (r.verdict == solver::Verdict::satisfied) {
     e.status = Exactness::Status::overflow_reachable;
     e.reason = "some play needs more than " + std::to_string(e.obligations) +

@@ -79,3 +79,18 @@ TEST(StateLimit, SynthReportsTheStoppedGamesStates) {
   EXPECT_EQ(number_after(json.out, "\"states\":"), 5) << json.out;
   EXPECT_NE(json.out.find("\"exit_code\": 3"), std::string::npos) << json.out;
 }
+
+// The successor limit stops the game search the way the state limit does:
+// the same report, undecided, exit 3 (and a JSON summary with --json).
+TEST(StateLimit, SynthReportsASuccessorLimitAsUndecided) {
+  const std::string inputs = "--program " + source("examples/carrier-bot/program.golog") + " --platform " +
+                             source("examples/carrier-bot/arm.xml") + " --constraints " +
+                             source("examples/carrier-bot/constraints.mtl") + " --max-successors 1";
+  auto text = run_gotiga("synth " + inputs);
+  EXPECT_EQ(text.exit_code, 3) << text.out << text.err;
+  EXPECT_NE(text.out.find("Property is UNDECIDED"), std::string::npos) << text.out;
+  EXPECT_NE(text.err.find("--max-successors"), std::string::npos) << text.err;
+  auto json = run_gotiga("synth " + inputs + " --json");
+  EXPECT_EQ(json.exit_code, 3) << json.out << json.err;
+  EXPECT_NE(json.out.find("\"verdict\": \"undecided\""), std::string::npos) << json.out;
+}

@@ -76,7 +76,7 @@ TEST(CorpusVerify, TrainGateAllPropertiesHold) {
   EXPECT_EQ(verdicts(*m), std::string(11, 'S'));
   // DFS agrees.
   solver::CheckOptions dfs;
-  dfs.order = solver::SearchOrder::dfs;
+  dfs.order = solver::SearchOrder::depth_first;
   EXPECT_EQ(verdicts(*m, dfs), std::string(11, 'S'));
 }
 

@@ -216,8 +216,9 @@ TEST(Semantics, ASelectBeyondTheSuccessorLimitIsRefusedBeforeTheSearch) {
   options.max_successors = 9999;
   const auto r = check(*m, 0, options);
   EXPECT_EQ(verdict_letter(r), "L");
-  EXPECT_EQ(r.limit, models::LimitKind::successors);
-  EXPECT_NE(r.message.find("more than 9999 bindings"), std::string::npos) << r.message;
+  ASSERT_TRUE(r.limit);
+  EXPECT_EQ(r.limit->kind, models::LimitKind::successors);
+  EXPECT_NE(r.limit->message.find("more than 9999 bindings"), std::string::npos) << r.limit->message;
   EXPECT_EQ(r.statistics.explored, 0u);
   options.max_successors = 10000;
   EXPECT_EQ(verdict_letter(check(*m, 0, options)), "S");
@@ -230,8 +231,11 @@ TEST(Semantics, LimitsEndTheSearch) {
   options.max_states = 50;
   const auto r = check(*m, 0, options);
   EXPECT_EQ(verdict_letter(r), "L");
-  EXPECT_NE(r.message.find("more than 50 symbolic states stored"), std::string::npos) << r.message;
-  EXPECT_EQ(r.limit, models::LimitKind::stored_states);
-  EXPECT_EQ(r.message.find("--"), std::string::npos) << "library messages name no option: " << r.message;
+  ASSERT_TRUE(r.limit);
+  EXPECT_NE(r.limit->message.find("more than 50 symbolic states stored"), std::string::npos)
+      << r.limit->message;
+  EXPECT_EQ(r.limit->kind, models::LimitKind::stored_states);
+  EXPECT_EQ(r.limit->message.find("--"), std::string::npos)
+      << "library messages name no option: " << r.limit->message;
   EXPECT_EQ(verdict_letter(check(*m, 0)), "S");
 }

@@ -61,8 +61,7 @@ CheckResult check_query(const lang::CheckedSystem& system, const lang::CheckedQu
   CheckResult result;
   if (auto limit = select_limit_exceeded(system, graph_options.max_successors)) {
     result.verdict = Verdict::limit_reached;
-    result.message = "limit reached: " + *limit;
-    result.limit = models::LimitKind::successors;
+    result.limit = SearchLimit{models::LimitKind::successors, "limit reached: " + *limit};
     return result;
   }
   ZoneGraph graph(system, graph_options);
@@ -150,15 +149,13 @@ CheckResult check_query(const lang::CheckedSystem& system, const lang::CheckedQu
     }
   } catch (const detail::LimitReached& limit) {
     result.verdict = Verdict::limit_reached;
-    result.message = limit.message;
-    result.limit = limit.kind;
+    result.limit = SearchLimit{limit.kind, limit.message};
     result.statistics.explored = limit.explored;
     result.statistics.stored = limit.stored;
     result.statistics.memory_bytes = limit.memory_bytes;
   } catch (const models::ResourceLimit& limit) {  // the graph's expansion limit
     result.verdict = Verdict::limit_reached;
-    result.message = std::string("limit reached: ") + limit.what();
-    result.limit = limit.kind();
+    result.limit = SearchLimit{limit.kind(), std::string("limit reached: ") + limit.what()};
   }
   result.statistics.seconds = monitor.seconds();
   result.statistics.memory_bytes = std::max(result.statistics.memory_bytes, graph.memory_bytes());

@@ -112,7 +112,7 @@ ReachabilityResult find_reachable(ZoneGraph& graph, const GoalFunction& goal_in,
   std::size_t explored = 0;
   while (!waiting.empty()) {
     std::uint32_t index;
-    if (options.order == SearchOrder::bfs) {
+    if (options.order == SearchOrder::breadth_first) {
       index = waiting.front();
       waiting.pop_front();
     } else {

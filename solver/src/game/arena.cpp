@@ -29,9 +29,9 @@ std::uint32_t Arena::intern(DiscreteId discrete, DBM zone, bool& created) {
     return existing;
   }
   if (options_.max_states != 0 && nodes_.size() >= options_.max_states)
-    throw StateLimitReached(
+    throw StoredStatesExceeded{
         "more than " + std::to_string(options_.max_states) + " symbolic states; the game is not decided",
-        nodes_.size());
+        nodes_.size()};
   nodes_.emplace_back(discrete, std::move(zone));
   next_matched_.push_back(by_discrete_.none);
   if (cover_included_) {

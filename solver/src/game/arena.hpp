@@ -5,6 +5,7 @@
 // the two differ only in the order in which they explore and update.
 
 #include <cstdint>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -13,6 +14,13 @@
 #include "semantics/subsumption_store.hpp"
 
 namespace gotiga::solver::game {
+
+// Thrown out of the search past SolverOptions::max_states; solve() turns it
+// into GameResult::limit.
+struct StoredStatesExceeded {
+  std::string message;
+  std::size_t states = 0;
+};
 
 class Arena {
  public:

@@ -4,6 +4,7 @@
 // from the on-the-fly update so that the two can check each other.
 
 #include "game/arena.hpp"
+#include "gotiga/models/stopwatch.hpp"
 
 namespace gotiga::solver::game {
 
@@ -57,12 +58,14 @@ Federation uncontrollable_predecessor(Arena& arena, std::uint32_t n, const std::
 }  // namespace
 
 GameResult solve_backward(ZoneGraph& graph, const Objective& objective, const SolverOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
   Arena arena(graph, objective, options, false);
   // 1. The whole forward zone graph.
   for (std::uint32_t n = 0; n < arena.nodes().size(); ++n) {
     arena.expand(n);
     if (options.progress && (n & 1023u) == 0)
-      options.progress(arena.nodes().size(), arena.nodes().size() - n);
+      options.progress({arena.nodes().size(), arena.nodes().size() - n, arena.nodes().size(),
+                        models::seconds_since(start)});
   }
   // 2. Iterate the predecessor operator from the empty set.
   const std::size_t count = arena.nodes().size();

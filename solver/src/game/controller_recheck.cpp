@@ -369,7 +369,7 @@ RecheckResult recheck(const ClosedLoop& loop, const RecheckOptions& options) {
     if (r.verdict == Verdict::limit_reached) {
       check.verdict = "limit";
       result.status = RecheckResult::Status::limit_reached;
-      result.reason = "'" + brief(check.query.formula) + "' undecided: " + r.message;
+      result.reason = "'" + brief(check.query.formula) + "' undecided: " + r.limit->message;
     } else {
       check.verdict = "not satisfied";
       result.status = RecheckResult::Status::failed;

@@ -1,5 +1,6 @@
 #include "gotiga/solver/game/game_solver.hpp"
 
+#include "game/arena.hpp"
 #include "game/game_node.hpp"
 
 namespace gotiga::solver::game {
@@ -8,8 +9,18 @@ GameResult solve_on_the_fly(ZoneGraph& graph, const Objective& objective, const 
 GameResult solve_backward(ZoneGraph& graph, const Objective& objective, const SolverOptions& options);
 
 GameResult solve(ZoneGraph& graph, const Objective& objective, const SolverOptions& options) {
-  return options.algorithm == Algorithm::on_the_fly ? solve_on_the_fly(graph, objective, options)
-                                                    : solve_backward(graph, objective, options);
+  GameResult undecided;
+  undecided.kind = objective.kind;
+  try {
+    return options.algorithm == Algorithm::on_the_fly ? solve_on_the_fly(graph, objective, options)
+                                                      : solve_backward(graph, objective, options);
+  } catch (const StoredStatesExceeded& e) {
+    undecided.limit = SearchLimit{models::LimitKind::stored_states, e.message};
+    undecided.states = e.states;
+  } catch (const models::ResourceLimit& e) {  // the graph's expansion limit
+    undecided.limit = SearchLimit{e.kind(), e.what()};
+  }
+  return undecided;
 }
 
 const std::vector<GameNode>& nodes_of(const GameResult& result) {

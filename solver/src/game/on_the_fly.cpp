@@ -6,6 +6,7 @@
 #include <deque>
 
 #include "game/arena.hpp"
+#include "gotiga/models/stopwatch.hpp"
 
 namespace gotiga::solver::game {
 
@@ -42,6 +43,7 @@ class WorkQueue {
 }  // namespace
 
 GameResult solve_on_the_fly(ZoneGraph& graph, const Objective& objective, const SolverOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
   Arena arena(graph, objective, options, true);
   WorkQueue forward, backward;
   forward.push(0);
@@ -63,7 +65,9 @@ GameResult solve_on_the_fly(ZoneGraph& graph, const Objective& objective, const 
   };
 
   while (!decided) {
-    if (options.progress && (++steps & 1023u) == 0) options.progress(arena.nodes().size(), forward.size());
+    if (options.progress && (++steps & 1023u) == 0)
+      options.progress(
+          {arena.nodes().size(), forward.size(), arena.nodes().size(), models::seconds_since(start)});
     if (!backward.empty() && (options.backward_first || forward.empty())) {
       reevaluate(backward.pop_back());
     } else if (!forward.empty()) {

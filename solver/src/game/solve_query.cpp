@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "gotiga/models/stopwatch.hpp"
+
 namespace gotiga::solver::game {
 
 SolvedQuery solve_query(const models::language::CheckedSystem& system,
@@ -14,14 +16,20 @@ SolvedQuery solve_query(const models::language::CheckedSystem& system,
   graph_options.extrapolation = Extrapolation::lu_bounds;
   graph_options.extra_constraints = {&query.p, &query.q};
   graph_options.max_successors = options.max_successors;
-  solved.graph = std::make_unique<ZoneGraph>(system, graph_options);
+  try {
+    solved.graph = std::make_unique<ZoneGraph>(system, graph_options);
+  } catch (const models::ResourceLimit& e) {  // an edge's select alone exceeds max_successors
+    solved.result.limit = SearchLimit{e.kind(), e.what()};
+    solved.seconds = models::seconds_since(start);
+    return solved;
+  }
   solved.objective = objective_of(query);
   SolverOptions solver_options = options.solver;
   solver_options.backward_first = options.priority == Priority::automatic
                                       ? solved.objective.kind == ObjectiveKind::reachability
                                       : options.priority == Priority::backward;
   solved.result = solve(*solved.graph, solved.objective, solver_options);
-  solved.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  solved.seconds = models::seconds_since(start);
   return solved;
 }
 

@@ -12,21 +12,13 @@
 #include <vector>
 
 #include "gotiga/models/language/checked_system.hpp"
+#include "gotiga/solver/search.hpp"
 #include "gotiga/solver/semantics/zone_graph.hpp"
 
 namespace gotiga::solver {
 
-enum class SearchOrder { bfs, dfs };
-
-struct Progress {
-  std::size_t explored = 0;  // symbolic states expanded
-  std::size_t waiting = 0;
-  std::size_t stored = 0;  // zones in the passed list
-  double seconds = 0;
-};
-
 struct CheckOptions {
-  SearchOrder order = SearchOrder::bfs;
+  SearchOrder order = SearchOrder::breadth_first;
   std::size_t max_states = 0;     // stored symbolic states; 0 = no limit
   std::size_t max_memory_mb = 0;  // estimated store size; 0 = no limit
   // Expanded symbolic states; 0 = no limit. Bounds searches whose zones keep
@@ -38,7 +30,7 @@ struct CheckOptions {
   std::size_t max_successors = ZoneGraphOptions::default_max_successors;
   bool want_trace = true;  // diagnostic trace for E<> witnesses / A[] counterexamples
   // Called about twice a second during long searches.
-  std::function<void(const Progress&)> progress;
+  ProgressCallback progress;
   // nullopt: LU for E<>/A[] without `deadlock`, max bounds otherwise.
   std::optional<Extrapolation> extrapolation;
   bool local_bounds = true;  // per-location extrapolation bounds (false: global ones)
@@ -89,8 +81,7 @@ struct CheckStatistics {
 
 struct CheckResult {
   Verdict verdict = Verdict::limit_reached;
-  std::string message;                                       // for limit_reached
-  models::LimitKind limit = models::LimitKind::unspecified;  // for limit_reached
+  std::optional<SearchLimit> limit;  // set exactly when verdict is limit_reached
   CheckStatistics statistics;
   std::optional<Trace> trace;
 };

@@ -24,13 +24,13 @@
 #include <vector>
 
 #include "gotiga/solver/game/objective.hpp"
+#include "gotiga/solver/search.hpp"
 #include "gotiga/solver/semantics/zone_graph.hpp"
 #include "gotiga/solver/zones/federation.hpp"
 
 namespace gotiga::solver::game {
 
 enum class Algorithm { on_the_fly, backward };
-enum class SearchOrder { breadth_first, depth_first };
 
 struct SolverOptions {
   Algorithm algorithm = Algorithm::on_the_fly;
@@ -38,9 +38,9 @@ struct SolverOptions {
   // Re-evaluations before new forward steps (TIGA's default for reachability)
   // or forward steps first (its default for safety).
   bool backward_first = true;
-  std::size_t max_states = 0;  // 0: no limit; otherwise models::ResourceLimit beyond it
-  // Called now and then with (symbolic states explored, waiting): progress display.
-  std::function<void(std::size_t, std::size_t)> progress;
+  std::size_t max_states = 0;  // symbolic states (nodes); 0: no limit
+  // Called now and then (every 1024 steps) for a progress display.
+  ProgressCallback progress;
 };
 
 // The explored arena (its nodes and their sets): private to the solver,
@@ -59,6 +59,10 @@ struct ExploredState {
 };
 
 struct GameResult {
+  // Set when the search stopped at a limit (max_states, the graph's
+  // max_successors): the game is undecided, `winning` is false and means
+  // nothing, `states` are the nodes stored by then and there is no arena.
+  std::optional<SearchLimit> limit;
   bool winning = false;        // the initial state is winning for the controller
   bool decided_early = false;  // the on-the-fly search stopped before exploring everything
   ObjectiveKind kind = ObjectiveKind::reachability;
@@ -71,20 +75,8 @@ struct GameResult {
   std::unordered_map<DiscreteId, std::vector<zones::Federation>> forced;
 };
 
-// Thrown past SolverOptions::max_states, with the number of symbolic states
-// stored when the search stopped.
-class StateLimitReached : public models::ResourceLimit {
- public:
-  StateLimitReached(const std::string& what, std::size_t states)
-      : models::ResourceLimit(what, models::LimitKind::stored_states), states_(states) {}
-  std::size_t states() const { return states_; }
-
- private:
-  std::size_t states_;
-};
-
-// Solves `objective` on `graph`. Throws StateLimitReached past max_states,
-// ModelError on run-time errors of the model.
+// Solves `objective` on `graph`. A limit is returned (GameResult::limit,
+// solver/search.hpp); throws ModelError on run-time errors of the model.
 GameResult solve(ZoneGraph& graph, const Objective& objective, const SolverOptions& options = {});
 
 // Explored state n of `result` (0 is the initial state; n < result.states).

@@ -29,7 +29,8 @@ struct QueryOptions {
 };
 
 // A solved query. Movable; `graph` refers to the system and the query, which
-// must outlive it.
+// must outlive it. When result.limit is set the game is undecided and
+// `graph` may be null (the limit was met building it).
 struct SolvedQuery {
   std::unique_ptr<ZoneGraph> graph;
   Objective objective;
@@ -37,8 +38,8 @@ struct SolvedQuery {
   double seconds = 0;  // wall-clock time of building the graph and solving
 };
 
-// Solves `query` (a control: query) on `system`. Throws models::ResourceLimit
-// past options.solver.max_states, ModelError on run-time errors of the model
+// Solves `query` (a control: query) on `system`. Limits are returned
+// (result.limit, solver/search.hpp); throws ModelError on run-time errors of the model
 // and on games the solver does not support (check_game_restrictions is the
 // caller's, once per system).
 SolvedQuery solve_query(const models::language::CheckedSystem& system,
