@@ -11,7 +11,7 @@
 #include "gotiga/cli/command.hpp"
 #include "gotiga/cli/diagnostic_output.hpp"
 #include "gotiga/cli/logging.hpp"
-#include "gotiga/cli/signals.hpp"
+#include "gotiga/models/fatal_signals.hpp"
 
 namespace {
 
@@ -108,7 +108,7 @@ int run_command(const Command& command, const std::vector<std::string>& args, in
 }  // namespace
 
 int main(int argc, char** argv) {
-  remove_temporaries_on_fatal_signals();
+  gotiga::models::remove_temporaries_on_fatal_signals();
   std::vector<std::string> args(argv + 1, argv + argc);
   // Global options come before the subcommand name.
   std::size_t first = 0;

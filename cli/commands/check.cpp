@@ -8,11 +8,7 @@
 
 #include "gotiga/cli/command.hpp"
 #include "gotiga/cli/diagnostic_output.hpp"
-#include "gotiga/cli/model_input.hpp"
-#include "gotiga/importers/uppaal_xml.hpp"
-#include "gotiga/models/language/checked_system.hpp"
 #include "gotiga/report/model_summary.hpp"
-#include "gotiga/solver/semantics/zone_graph.hpp"
 
 namespace gotiga::cli {
 namespace {
@@ -22,24 +18,8 @@ int run_check(const po::variables_map& vm) {
   const std::string queries = vm.count("queries") ? vm["queries"].as<std::string>() : "";
   const bool json = vm.count("json") > 0;
   models::Diagnostics diagnostics;
-  models::Network network = importers::read_model(model, queries, diagnostics);
-  report::ModelSummary summary = report::structural_summary(model, network);
-  // Meaning (declarations, labels, queries) only once the structure is sound.
-  if (!diagnostics.has_errors()) {
-    models::language::CheckedSystem system = models::language::check_network(network, diagnostics);
-    if (!diagnostics.has_errors()) {
-      (void)models::language::check_queries(system, network.queries, diagnostics);
-      // A well-formed model the analyses refuse by size: say so (verify, solve and synth stop with it).
-      if (auto limit = solver::clock_limit_exceeded(system))
-        diagnostics.warning(limit->where, limit->message + "; verify, solve and synth refuse this model");
-      summary.system = system.summary();
-      summary.system.queries = summary.queries;
-      summary.checked = true;
-    }
-  }
-  const bool ok = !diagnostics.has_errors();
-  summary.ok = ok;
-  for (const auto& d : diagnostics.all()) summary.warnings += d.severity == models::Severity::warning ? 1 : 0;
+  const report::ModelSummary summary = report::check_model(model, queries, diagnostics);
+  const bool ok = summary.ok;
 
   if (json) {
     std::cout << report::model_summary_json(summary, diagnostics_json(diagnostics.all()));

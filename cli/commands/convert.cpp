@@ -8,8 +8,9 @@
 
 #include "gotiga/cli/command.hpp"
 #include "gotiga/cli/diagnostic_output.hpp"
-#include "gotiga/cli/file_roles.hpp"
+#include "gotiga/cli/model_input.hpp"
 #include "gotiga/exporters/dot.hpp"
+#include "gotiga/exporters/file_roles.hpp"
 #include "gotiga/exporters/uppaal_xml.hpp"
 #include "gotiga/importers/uppaal_xml.hpp"
 #include "gotiga/models/file_io.hpp"
@@ -31,8 +32,8 @@ int run_convert(const po::variables_map& vm) {
   exporters::ExportOptions options;
   options.profile = exporters::parse_profile(profile_name);
   const std::string queries = vm.count("queries") ? vm["queries"].as<std::string>() : "";
-  FileRoles files;
-  files.model_input("IN", in, "--queries", queries);
+  exporters::FileRoles files;
+  add_model_input(files, "IN", in, "--queries", queries);
   if (to_dot)
     files.output("OUT", out);
   else

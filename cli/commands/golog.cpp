@@ -8,8 +8,8 @@
 
 #include "gotiga/cli/command.hpp"
 #include "gotiga/cli/diagnostic_output.hpp"
-#include "gotiga/cli/file_roles.hpp"
 #include "gotiga/exporters/dot.hpp"
+#include "gotiga/exporters/file_roles.hpp"
 #include "gotiga/exporters/uppaal_xml.hpp"
 #include "gotiga/golog/checker.hpp"
 #include "gotiga/golog/pta.hpp"
@@ -28,7 +28,7 @@ int run_golog(const po::variables_map& vm) {
     throw models::InputError(models::SourceLocation{},
                              "--max-locations must be positive, got " + std::to_string(cap));
   unfold.max_locations = static_cast<std::size_t>(cap);
-  FileRoles files;
+  exporters::FileRoles files;
   files.input("PROGRAM", input);
   if (vm.count("output")) files.xml_output("-o", vm["output"].as<std::string>(), options.profile);
   if (vm.count("dot")) files.output("--dot", vm["dot"].as<std::string>());

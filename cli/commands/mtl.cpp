@@ -6,58 +6,32 @@
 #include <spdlog/spdlog.h>
 
 #include <iostream>
-#include <set>
-#include <sstream>
 #include <string>
 
 #include "gotiga/cli/command.hpp"
-#include "gotiga/cli/file_roles.hpp"
 #include "gotiga/cli/model_input.hpp"
 #include "gotiga/exporters/dot.hpp"
+#include "gotiga/exporters/file_roles.hpp"
 #include "gotiga/exporters/uppaal_xml.hpp"
 #include "gotiga/golog/checker.hpp"
 #include "gotiga/golog/pta.hpp"
 #include "gotiga/importers/uppaal_xml.hpp"
-#include "gotiga/models/declaration_edit.hpp"
 #include "gotiga/models/file_io.hpp"
-#include "gotiga/models/language/checked_system.hpp"
-#include "gotiga/models/text.hpp"
-#include "gotiga/mtl2ta/composition.hpp"
 #include "gotiga/mtl2ta/grounding.hpp"
-#include "gotiga/mtl2ta/observer.hpp"
 #include "gotiga/mtl2ta/observer_file.hpp"
 #include "gotiga/mtl2ta/parser.hpp"
+#include "gotiga/report/observers.hpp"
+#include "gotiga/synthesis/observers.hpp"
 #include "gotiga/synthesis/vocabulary.hpp"
 
 namespace gotiga::cli {
 namespace {
 
-// Identifier atoms must be fluents or globals of the platform.
-void check_against_platform(const std::vector<mtl2ta::Constraint>& constraints,
-                            const mtl2ta::ObserverSet& set, const models::Network& platform,
-                            const std::string& platform_file, models::Diagnostics& diagnostics) {
-  models::language::TypeNames types;
-  std::set<std::string> globals;
-  for (const auto& d :
-       models::declared_names(platform.declarations, models::language::DeclarationContext::global, types))
-    globals.insert(d.name);
-  for (const auto& c : constraints)
-    for (const auto& a : mtl2ta::atoms_of(*c.formula)) {
-      if (a.kind != mtl2ta::AtomKind::identifier) continue;
-      if (!globals.count(a.name))
-        diagnostics.error(a.where, "'" + a.name +
-                                       "' is neither a fluent of the program nor a global of the platform " +
-                                       platform_file);
-    }
-  models::Network copy = platform;  // location atoms {P.l} are resolved (and checked) by the composition
-  mtl2ta::compose_observers(copy, set, diagnostics);
-}
-
 int run_mtl(const po::variables_map& vm) {
   const auto input = vm["input"].as<std::string>();
   exporters::ExportOptions options;
   options.profile = exporters::parse_profile(vm["profile"].as<std::string>());
-  FileRoles files;
+  exporters::FileRoles files;
   files.input("CONSTRAINTS", input);
   if (vm.count("program")) files.input("--program", vm["program"].as<std::string>());
   if (vm.count("platform")) files.input("--platform", vm["platform"].as<std::string>());
@@ -77,25 +51,14 @@ int run_mtl(const po::variables_map& vm) {
   auto parsed = mtl2ta::parse_constraint_file(input, diagnostics);
   auto constraints = mtl2ta::ground_all(parsed, vocabulary, diagnostics);
   diagnostics.throw_if_errors();
-  mtl2ta::ObserverSet set;
   models::Network platform;
-  if (vm.count("platform")) {
-    const auto platform_file = vm["platform"].as<std::string>();
+  const std::string platform_file = vm.count("platform") ? vm["platform"].as<std::string>() : "";
+  if (!platform_file.empty()) {
     platform = importers::read_uppaal_xml_file(platform_file, diagnostics);
     file_inputs.platform = &platform;
-    if (!diagnostics.has_errors()) {
-      // Atoms comparing the platform's clocks ({x > 3}) become guards of the observers.
-      mtl2ta::ObserverOptions observer_options;
-      const models::language::CheckedSystem checked = models::language::check_network(platform, diagnostics);
-      for (std::size_t c = 1; c < checked.clocks.size(); ++c)
-        if (checked.clocks[c].process < 0) observer_options.plant_clocks.insert(checked.clocks[c].name);
-      set = mtl2ta::compile_observers(constraints, diagnostics, observer_options);
-      if (!diagnostics.has_errors())
-        check_against_platform(constraints, set, platform, platform_file, diagnostics);
-    }
-  } else {
-    set = mtl2ta::compile_observers(constraints, diagnostics);
   }
+  const mtl2ta::ObserverSet set = synthesis::compile_observers_for(
+      constraints, platform_file.empty() ? nullptr : &platform, platform_file, diagnostics);
   diagnostics.throw_if_errors();
   models::Network network = set.network();
   if (vm.count("output")) {
@@ -107,40 +70,7 @@ int run_mtl(const po::variables_map& vm) {
   if (vm.count("dot")) models::write_file_atomically(vm["dot"].as<std::string>(), exporters::to_dot(network));
   print_diagnostics(diagnostics);
 
-  if (vm.count("json")) {
-    std::ostringstream j;
-    j << "{\"constraints\": [";
-    for (std::size_t i = 0; i < set.observers.size(); ++i) {
-      const auto& o = set.observers[i];
-      j << (i ? ", " : "") << "{\"name\": " << models::json_quoted(o.constraint_name) << ", \"template\": \""
-        << o.template_name << "\", \"rows\": [";
-      for (std::size_t r = 0; r < o.fragment_rows.size(); ++r)
-        j << (r ? ", " : "") << models::json_quoted(o.fragment_rows[r]);
-      j << "], \"clocks\": " << o.clocks << ", \"locations\": " << o.location_count()
-        << ", \"edges\": " << o.edge_count() << ", \"max_constant\": " << o.max_constant
-        << ", \"violated\": \"" << o.violated_variable << "\", \"pending\": \"" << o.pending_variable
-        << "\"}";
-    }
-    j << "], \"error_predicate\": " << models::json_quoted(set.error_predicate())
-      << ", \"settled_predicate\": " << models::json_quoted(set.settled_predicate())
-      << ", \"query\": " << models::json_quoted(mtl2ta::synthesis_query(set)) << "}";
-    std::cout << j.str() << "\n";
-    return exit_success;
-  }
-  for (std::size_t i = 0; i < set.observers.size(); ++i) {
-    const auto& o = set.observers[i];
-    const auto& c = constraints[i];
-    std::cout << o.constraint_name << ": " << mtl2ta::to_string(c.formula) << "\n";
-    std::string rows;
-    for (const auto& r : o.fragment_rows) rows += (rows.empty() ? "" : "; ") + r;
-    std::cout << "  fragment: " << rows << "\n"
-              << "  observer " << o.template_name << ": " << o.location_count() << " locations, "
-              << o.edge_count() << " edges, " << o.clocks << " clock(s), largest constant " << o.max_constant
-              << "\n"
-              << "  violated: " << o.violated_variable
-              << (o.pending_variable.empty() ? "" : ", pending: " + o.pending_variable) << "\n";
-  }
-  std::cout << "synthesis query: " << mtl2ta::synthesis_query(set) << "\n";
+  std::cout << (vm.count("json") ? report::observers_json(set) : report::observers_text(set, constraints));
   return exit_success;
 }
 

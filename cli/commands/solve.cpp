@@ -12,11 +12,11 @@
 
 #include "gotiga/cli/command.hpp"
 #include "gotiga/cli/controller_report.hpp"
-#include "gotiga/cli/file_roles.hpp"
 #include "gotiga/cli/game_options.hpp"
 #include "gotiga/cli/limit_options.hpp"
 #include "gotiga/cli/logging.hpp"
 #include "gotiga/cli/model_input.hpp"
+#include "gotiga/exporters/file_roles.hpp"
 #include "gotiga/exporters/uppaal_xml.hpp"
 #include "gotiga/models/stopwatch.hpp"
 #include "gotiga/models/text.hpp"
@@ -99,8 +99,8 @@ int run_solve(const po::variables_map& vm) {
   if (vm.count("controller")) controller.file = vm["controller"].as<std::string>();
   controller.recheck = vm.count("recheck") > 0 || !controller.file.empty();
   controller.profile = exporters::parse_profile(vm["controller-profile"].as<std::string>());
-  FileRoles files;
-  files.model_input("MODEL", model_path, "QUERIES", query_path);
+  exporters::FileRoles files;
+  add_model_input(files, "MODEL", model_path, "QUERIES", query_path);
   if (!controller.file.empty()) files.xml_output("--controller", controller.file, controller.profile);
   files.check();
 

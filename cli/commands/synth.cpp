@@ -13,16 +13,14 @@
 
 #include "gotiga/cli/command.hpp"
 #include "gotiga/cli/controller_report.hpp"
-#include "gotiga/cli/file_roles.hpp"
 #include "gotiga/cli/game_options.hpp"
-#include "gotiga/cli/graphviz.hpp"
 #include "gotiga/cli/limit_options.hpp"
 #include "gotiga/cli/logging.hpp"
 #include "gotiga/cli/model_input.hpp"
 #include "gotiga/cli/synthesis_input.hpp"
-#include "gotiga/exporters/dot.hpp"
+#include "gotiga/exporters/file_roles.hpp"
+#include "gotiga/exporters/graphviz.hpp"
 #include "gotiga/exporters/uppaal_xml.hpp"
-#include "gotiga/models/file_io.hpp"
 #include "gotiga/models/stopwatch.hpp"
 #include "gotiga/models/text.hpp"
 #include "gotiga/report/synthesis.hpp"
@@ -39,7 +37,6 @@ namespace {
 namespace lang = models::language;
 namespace game = solver::game;
 using report::ReadableStrategy;
-using synthesis::TemplateOrigin;
 
 long peak_memory_kib() {
   rusage usage{};
@@ -50,7 +47,7 @@ long peak_memory_kib() {
 // Refuses, before anything is read, outputs that would overwrite an input or
 // each other.
 void check_files(const po::variables_map& vm, const synthesis::Inputs& in, exporters::Profile profile) {
-  FileRoles files;
+  exporters::FileRoles files;
   if (!in.program_file.empty()) files.input("--program", in.program_file);
   for (const auto& p : in.platform_files) files.input("--platform", p);
   if (!in.constraints_file.empty()) files.input("--constraints", in.constraints_file);
@@ -65,16 +62,7 @@ void check_files(const po::variables_map& vm, const synthesis::Inputs& in, expor
 
 void write_dot(const std::string& path, const std::string& text, bool png,
                std::vector<std::string>& written) {
-  models::write_file_atomically(path, text);
-  written.push_back(path);
-  if (!png) return;
-  const std::string image = path.substr(0, path.size() - 4) + ".png";
-  if (const auto png_image = render_png(path)) {
-    models::write_file_atomically(image, *png_image);
-    written.push_back(image);
-  } else {
-    spdlog::warn("dot could not draw {}", path);
-  }
+  if (!exporters::write_dot_file(path, text, png, written)) spdlog::warn("dot could not draw {}", path);
 }
 
 int run_synth(const po::variables_map& vm) {
@@ -145,18 +133,10 @@ int run_synth(const po::variables_map& vm) {
       if (ec)
         throw models::InputError({},
                                  "cannot create the --dot directory " + dir.string() + ": " + ec.message());
-      const bool png = graphviz_installed();
+      const bool png = exporters::graphviz_installed();
       if (!png) spdlog::info("Graphviz (dot) is not installed: writing .dot files only");
-      if (g.program())
-        write_dot((dir / "program.dot").string(), exporters::to_dot(g.part(TemplateOrigin::program)), png,
-                  written);
-      if (!g.inputs().platform_files.empty())
-        write_dot((dir / "platform.dot").string(), exporters::to_dot(g.part(TemplateOrigin::platform)), png,
-                  written);
-      if (!g.observers().observers.empty())
-        write_dot((dir / "observers.dot").string(), exporters::to_dot(g.part(TemplateOrigin::observer)), png,
-                  written);
-      write_dot((dir / "strategy.dot").string(), report::strategy_dot(*graph, g, *strategy), png, written);
+      for (const auto& [name, text] : report::synthesis_dot_files(*graph, g, *strategy))
+        write_dot((dir / name).string(), text, png, written);
     }
   }
   std::optional<synthesis::Exactness> exactness;

@@ -5,13 +5,13 @@
 #include <exception>
 #include <iostream>
 #include <new>
-#include <sstream>
 
 #include "gotiga/cli/command.hpp"
 #include "gotiga/cli/limit_options.hpp"
 #include "gotiga/cli/model_input.hpp"
 #include "gotiga/models/language/evaluator.hpp"
 #include "gotiga/models/text.hpp"
+#include "gotiga/report/diagnostics.hpp"
 
 namespace gotiga::cli {
 
@@ -68,36 +68,13 @@ void print_diagnostics(const models::Diagnostics& diagnostics) {
 }
 
 std::string diagnostics_json(const std::vector<models::Diagnostic>& diagnostics) {
-  std::ostringstream out;
-  out << "[";
-  bool first = true;
-  for (const auto& d : diagnostics) {
-    if (d.severity == models::Severity::note && !spdlog::should_log(spdlog::level::info)) continue;
-    out << (first ? "\n" : ",\n") << "    {\"severity\": \"" << models::severity_name(d.severity)
-        << "\", \"file\": " << models::json_quoted(d.where.file) << ", \"line\": " << d.where.line
-        << ", \"column\": " << d.where.column << ", \"element\": " << models::json_quoted(d.where.element)
-        << ", \"message\": " << models::json_quoted(d.message) << "}";
-    first = false;
-  }
-  out << (first ? "]" : "\n  ]");
-  return out.str();
-}
-
-models::Diagnostic model_error_diagnostic(const solver::ModelError& error) {
-  return {models::Severity::error, error.where(), error.what()};
-}
-
-std::string model_error_text(const solver::ModelError& error) {
-  const std::string where = error.where().to_string();
-  return where.empty() ? error.what() : where + ": " + error.what();
+  return report::diagnostics_json(diagnostics, spdlog::should_log(spdlog::level::info));
 }
 
 int report_failure(const std::string& command, bool json) {
   const Failure f = current_failure();
   if (json) {
-    std::cout << "{\n  \"command\": " << models::json_quoted(command)
-              << ",\n  \"ok\": false,\n  \"diagnostics\": " << diagnostics_json(f.diagnostics)
-              << ",\n  \"exit_code\": " << f.exit_code << "\n}\n";
+    std::cout << report::failure_json(command, diagnostics_json(f.diagnostics), f.exit_code);
   } else if (f.exit_code == exit_bad_input) {
     print_diagnostics(f.diagnostics);
   } else {

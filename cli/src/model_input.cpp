@@ -1,41 +1,24 @@
 #include "gotiga/cli/model_input.hpp"
 
-#include <memory>
-
 #include "gotiga/importers/uppaal_xml.hpp"
 
 namespace gotiga::cli {
 
-namespace lang = models::language;
-
 std::unique_ptr<CheckedModel> load_checked_model(const std::string& model_path,
                                                  const std::string& query_path) {
-  auto model = std::make_unique<CheckedModel>();
   models::Diagnostics diagnostics;
-  model->network = importers::read_model(model_path, query_path, diagnostics);
-  if (!diagnostics.has_errors()) {
-    model->system = lang::check_network(model->network, diagnostics);
-    if (!diagnostics.has_errors())
-      model->queries = lang::check_queries(model->system, model->network.queries, diagnostics);
-  }
-  diagnostics.throw_if_errors();  // with the warnings: report_failure prints them all
+  auto model = importers::load_checked_model(model_path, query_path, diagnostics);
   print_diagnostics(diagnostics);
   return model;
 }
 
-std::vector<const lang::CheckedQuery*> select_queries(const CheckedModel& model, std::optional<int> number,
-                                                      const std::string& model_path) {
-  std::vector<const lang::CheckedQuery*> selected;
-  if (model.queries.empty())
-    throw models::InputError(models::SourceLocation{model_path, 0, 0, {}},
-                             "no queries (give a .q file or embed <queries> in the model)");
-  for (const auto& q : model.queries)
-    if (!number || q.index + 1 == *number) selected.push_back(&q);
-  if (selected.empty())
-    throw models::InputError(
-        models::SourceLocation{model_path, 0, 0, {}},
-        "no query number " + std::to_string(*number) + " (queries are numbered as in the input, from 1)");
-  return selected;
+void add_model_input(exporters::FileRoles& files, const std::string& role, const std::string& path,
+                     const std::string& queries_role, const std::string& queries) {
+  files.input(role, path);
+  if (!queries.empty())
+    files.input(queries_role, queries);
+  else
+    files.input("the query file beside " + path, importers::sibling_query_file(path));
 }
 
 }  // namespace gotiga::cli

@@ -2,7 +2,9 @@
 
 #include <sstream>
 
+#include "gotiga/importers/uppaal_xml.hpp"
 #include "gotiga/models/text.hpp"
+#include "gotiga/solver/semantics/zone_graph.hpp"
 
 namespace gotiga::report {
 
@@ -18,6 +20,28 @@ ModelSummary structural_summary(const std::string& file, const models::Network& 
   for (const auto& q : network.queries)
     if (q.formula.text.find_first_not_of(" \t\r\n") != std::string::npos) ++s.queries;
   return s;
+}
+
+ModelSummary check_model(const std::string& model, const std::string& queries,
+                         models::Diagnostics& diagnostics) {
+  models::Network network = importers::read_model(model, queries, diagnostics);
+  ModelSummary summary = structural_summary(model, network);
+  // Meaning (declarations, labels, queries) only once the structure is sound.
+  if (!diagnostics.has_errors()) {
+    models::language::CheckedSystem system = models::language::check_network(network, diagnostics);
+    if (!diagnostics.has_errors()) {
+      (void)models::language::check_queries(system, network.queries, diagnostics);
+      // A well-formed model the analyses refuse by size: say so (verify, solve and synth stop with it).
+      if (auto limit = solver::clock_limit_exceeded(system))
+        diagnostics.warning(limit->where, limit->message + "; verify, solve and synth refuse this model");
+      summary.system = system.summary();
+      summary.system.queries = summary.queries;
+      summary.checked = true;
+    }
+  }
+  summary.ok = !diagnostics.has_errors();
+  for (const auto& d : diagnostics.all()) summary.warnings += d.severity == models::Severity::warning ? 1 : 0;
+  return summary;
 }
 
 std::string model_summary_text(const ModelSummary& s) {

@@ -3,6 +3,7 @@
 #include <map>
 #include <set>
 
+#include "gotiga/exporters/dot.hpp"
 #include "gotiga/models/text.hpp"
 #include "gotiga/report/strategy.hpp"
 #include "gotiga/synthesis/strategy.hpp"
@@ -200,6 +201,21 @@ ReadableStrategy synthesis_strategy(solver::ZoneGraph& graph, const Game& g, con
     answer.text = strategy_json(graph, synthesis::plant_states_only(graph, g, strategy, answer.omitted));
   if (format == "dot") answer.text = strategy_dot(graph, g, strategy);
   return answer;
+}
+
+std::vector<std::pair<std::string, std::string>> synthesis_dot_files(solver::ZoneGraph& graph,
+                                                                     const synthesis::Game& game,
+                                                                     const game::Strategy& strategy) {
+  using synthesis::TemplateOrigin;
+  std::vector<std::pair<std::string, std::string>> files;
+  if (game.program())
+    files.emplace_back("program.dot", exporters::to_dot(game.part(TemplateOrigin::program)));
+  if (!game.inputs().platform_files.empty())
+    files.emplace_back("platform.dot", exporters::to_dot(game.part(TemplateOrigin::platform)));
+  if (!game.observers().observers.empty())
+    files.emplace_back("observers.dot", exporters::to_dot(game.part(TemplateOrigin::observer)));
+  files.emplace_back("strategy.dot", strategy_dot(graph, game, strategy));
+  return files;
 }
 
 }  // namespace gotiga::report

@@ -11,6 +11,12 @@
 // look like it loops forever), so it is explored as a state of its own. A
 // successor included in a finished state adds nothing: that state's whole
 // zone has no witness.
+//
+// Hence its own passed list rather than semantics/subsumption_store.hpp: a
+// zone on the stack may be matched only by an equal zone and must stay
+// stored while it is there even if a larger zone arrives, and only finished
+// zones subsume by inclusion; the store matches every live zone by
+// inclusion and drops the zones a new one includes.
 
 #include <cstdint>
 

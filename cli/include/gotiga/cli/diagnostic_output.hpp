@@ -10,9 +10,12 @@
 #include <vector>
 
 #include "gotiga/models/diagnostics.hpp"
-#include "gotiga/solver/semantics/zone_graph.hpp"
+#include "gotiga/report/diagnostics.hpp"
 
 namespace gotiga::cli {
+
+using report::model_error_diagnostic;
+using report::model_error_text;
 
 // Prints diagnostics to stderr: errors always, warnings unless -q, notes at -v.
 void print_diagnostics(const std::vector<models::Diagnostic>& diagnostics);
@@ -21,13 +24,6 @@ void print_diagnostics(const models::Diagnostics& diagnostics);
 // The diagnostics as a JSON array (notes only at -v), laid out as the value
 // of a member of a top-level object.
 std::string diagnostics_json(const std::vector<models::Diagnostic>& diagnostics);
-
-// A model error found while exploring the model (a run-time error such as a
-// division by zero, or a construct the semantics refuses) as a diagnostic,
-// and as one line "file:line:col: message" (the position left out when
-// unknown) for a JSON message.
-models::Diagnostic model_error_diagnostic(const solver::ModelError& error);
-std::string model_error_text(const solver::ModelError& error);
 
 // Reports the exception being handled (call it inside a catch block) of
 // subcommand `command`: as text on stderr, or with `json` as a JSON object

@@ -1,37 +1,24 @@
 #pragma once
-// What every command that analyses a UPPAAL model does first: read the model
-// and its queries, type-check both, print the diagnostics at the right
-// verbosity, and pick the queries the user asked for.
-
-#include <memory>
-#include <optional>
-#include <string>
-#include <vector>
+// Reading a UPPAAL model and its queries in the commands that analyse one
+// (importers/checked_model.hpp), with the diagnostics printed at the right
+// verbosity; and naming the files read for exporters::FileRoles.
 
 #include "gotiga/cli/diagnostic_output.hpp"
-#include "gotiga/models/diagnostics.hpp"
-#include "gotiga/models/document.hpp"
-#include "gotiga/models/language/checked_system.hpp"
+#include "gotiga/exporters/file_roles.hpp"
+#include "gotiga/importers/checked_model.hpp"
 
 namespace gotiga::cli {
 
-struct CheckedModel {
-  models::Network network;
-  models::language::CheckedSystem system;
-  std::vector<models::language::CheckedQuery> queries;
-};
+using importers::CheckedModel;
+using importers::select_queries;
 
-// Reads and checks MODEL (and QUERIES, if not empty). Prints the warnings
-// (notes at -v) to stderr; if there are errors, throws models::InputError
-// carrying every diagnostic.
-// The result must not be moved (the checked system points into the network).
+// Reads and checks MODEL (and QUERIES, if not empty); prints the warnings.
 std::unique_ptr<CheckedModel> load_checked_model(const std::string& model_path,
                                                  const std::string& query_path);
 
-// The queries numbered `number` (from 1, as in the input), or all of them.
-// Throws models::InputError if there is no such query or none at all.
-std::vector<const models::language::CheckedQuery*> select_queries(const CheckedModel& model,
-                                                                  std::optional<int> number,
-                                                                  const std::string& model_path);
+// A UPPAAL model and the query file read with it: `queries`, or without one
+// the sibling .q that read_model may read.
+void add_model_input(exporters::FileRoles& files, const std::string& role, const std::string& path,
+                     const std::string& queries_role, const std::string& queries);
 
 }  // namespace gotiga::cli

@@ -22,6 +22,13 @@ struct ModelSummary {
 // The template counts of `network` (queries: the non-blank formulas).
 ModelSummary structural_summary(const std::string& file, const models::Network& network);
 
+// What `gotiga check` does: reads MODEL (and QUERIES, if not empty), checks
+// the structure and, once it is sound, the meaning (declarations, labels,
+// queries); a model the analyses refuse by size gets a warning. Every
+// diagnostic goes to `diagnostics`; `ok` says whether there was no error.
+ModelSummary check_model(const std::string& model, const std::string& queries,
+                         models::Diagnostics& diagnostics);
+
 // The table printed for a model without errors.
 std::string model_summary_text(const ModelSummary& summary);
 // The JSON object; `diagnostics_json` is the "diagnostics" array.

@@ -6,6 +6,8 @@
 // plant states are shown (synthesis::plant_states_only).
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "gotiga/solver/game/strategy.hpp"
 #include "gotiga/synthesis/game.hpp"
@@ -30,5 +32,12 @@ std::string strategy_dot(solver::ZoneGraph& graph, const synthesis::Game& game,
 // "json" (the plant states only) or "dot"; `text` is empty for another format.
 ReadableStrategy synthesis_strategy(solver::ZoneGraph& graph, const synthesis::Game& game,
                                     const solver::game::Strategy& strategy, const std::string& format);
+
+// The Graphviz files `synth --dot DIR` writes, as (file name, text): the
+// program, the platform and the observers when the game has them, and the
+// strategy.
+std::vector<std::pair<std::string, std::string>> synthesis_dot_files(solver::ZoneGraph& graph,
+                                                                     const synthesis::Game& game,
+                                                                     const solver::game::Strategy& strategy);
 
 }  // namespace gotiga::report

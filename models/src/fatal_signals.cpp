@@ -1,15 +1,15 @@
-#include "gotiga/cli/signals.hpp"
+#include "gotiga/models/fatal_signals.hpp"
 
 #include <signal.h>
 
 #include "gotiga/models/temporary_files.hpp"
 
-namespace gotiga::cli {
+namespace gotiga::models {
 
 namespace {
 
 extern "C" void remove_temporaries_and_resignal(int signal_number) {
-  gotiga::models::remove_temporary_files();  // unlink only: async-signal-safe
+  remove_temporary_files();  // unlink only: async-signal-safe
   // SA_RESETHAND restored the default action: the signal, raised again, ends
   // the process as it would have without this handler.
   ::raise(signal_number);
@@ -32,4 +32,4 @@ void remove_temporaries_on_fatal_signals() {
   }
 }
 
-}  // namespace gotiga::cli
+}  // namespace gotiga::models

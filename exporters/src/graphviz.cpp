@@ -1,4 +1,4 @@
-#include "gotiga/cli/graphviz.hpp"
+#include "gotiga/exporters/graphviz.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -10,9 +10,11 @@
 #include <sstream>
 #include <vector>
 
+#include "gotiga/models/file_io.hpp"
+
 extern char** environ;
 
-namespace gotiga::cli {
+namespace gotiga::exporters {
 
 bool graphviz_installed() {
   const char* path = std::getenv("PATH");
@@ -55,4 +57,17 @@ std::optional<std::string> render_png(const std::string& dot_file) {
   return image;
 }
 
-}  // namespace gotiga::cli
+bool write_dot_file(const std::string& path, const std::string& text, bool png,
+                    std::vector<std::string>& written) {
+  models::write_file_atomically(path, text);
+  written.push_back(path);
+  if (!png) return true;
+  const std::string image = path.substr(0, path.size() - 4) + ".png";
+  const auto png_image = render_png(path);
+  if (!png_image) return false;
+  models::write_file_atomically(image, *png_image);
+  written.push_back(image);
+  return true;
+}
+
+}  // namespace gotiga::exporters

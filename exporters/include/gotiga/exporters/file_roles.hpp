@@ -12,16 +12,12 @@
 
 #include "gotiga/exporters/uppaal_xml.hpp"
 
-namespace gotiga::cli {
+namespace gotiga::exporters {
 
 class FileRoles {
  public:
   // `role` is how the user named it: "-o", "--platform", "PROGRAM.golog".
   void input(const std::string& role, const std::string& path);
-  // A UPPAAL model and the query file read with it: `queries`, or without
-  // one the sibling .q that read_model may read.
-  void model_input(const std::string& role, const std::string& path, const std::string& queries_role,
-                   const std::string& queries);
   void output(const std::string& role, const std::string& path);
   // A UPPAAL XML output and, for tiga017, the .q written beside it.
   void xml_output(const std::string& role, const std::string& path, exporters::Profile profile);
@@ -43,4 +39,4 @@ class FileRoles {
   std::vector<Named> inputs_, outputs_, directories_;
 };
 
-}  // namespace gotiga::cli
+}  // namespace gotiga::exporters

@@ -1,7 +1,7 @@
 // A process killed by a signal while it writes leaves no temporary file
 // behind, and still dies of that signal.
 
-#include "gotiga/cli/signals.hpp"
+#include "gotiga/models/fatal_signals.hpp"
 
 #include <gtest/gtest.h>
 
@@ -18,7 +18,7 @@ namespace {
 
 // In a child process (a death test): a live temporary, then the signal.
 void die_while_writing(const std::string& temporary, int signal_number) {
-  gotiga::cli::remove_temporaries_on_fatal_signals();
+  gotiga::models::remove_temporaries_on_fatal_signals();
   gotiga::models::register_temporary_file(temporary);
   std::raise(signal_number);
 }
@@ -40,7 +40,7 @@ TEST(Signals, AnIgnoredSignalStaysIgnored) {
   EXPECT_EXIT(
       {
         std::signal(SIGINT, SIG_IGN);  // as `nohup` or a shell's background job
-        gotiga::cli::remove_temporaries_on_fatal_signals();
+        gotiga::models::remove_temporaries_on_fatal_signals();
         std::raise(SIGINT);
         std::exit(7);
       },

@@ -1,13 +1,12 @@
-#include "gotiga/cli/file_roles.hpp"
+#include "gotiga/exporters/file_roles.hpp"
 
 #include <sys/stat.h>
 
 #include <filesystem>
 
-#include "gotiga/importers/uppaal_xml.hpp"
 #include "gotiga/models/diagnostics.hpp"
 
-namespace gotiga::cli {
+namespace gotiga::exporters {
 
 namespace {
 
@@ -47,15 +46,6 @@ std::string described(const std::string& role, const std::string& path) {
 
 void FileRoles::input(const std::string& role, const std::string& path) {
   inputs_.push_back({role, path});
-}
-
-void FileRoles::model_input(const std::string& role, const std::string& path, const std::string& queries_role,
-                            const std::string& queries) {
-  input(role, path);
-  if (!queries.empty())
-    input(queries_role, queries);
-  else
-    input("the query file beside " + path, importers::sibling_query_file(path));
 }
 
 void FileRoles::output(const std::string& role, const std::string& path) {
@@ -105,4 +95,4 @@ void FileRoles::check() const {
   }
 }
 
-}  // namespace gotiga::cli
+}  // namespace gotiga::exporters
