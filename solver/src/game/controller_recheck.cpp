@@ -381,7 +381,7 @@ RecheckResult recheck_checked(const ClosedLoop& loop, lang::CheckedSystem& syste
     if (r.verdict == Verdict::limit_reached) {
       check.verdict = "limit";
       result.status = RecheckResult::Status::limit_reached;
-      result.reason = "'" + brief(check.query.formula) + "' undecided: " + r.message;
+      result.reason = "'" + brief(check.query.formula) + "' undecided: " + r.limit->message;
     } else {
       check.verdict = "not satisfied";
       result.status = RecheckResult::Status::failed;
