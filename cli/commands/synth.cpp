@@ -3,6 +3,8 @@
 // as one timed game against
 //   control: A[ !(violated) U (program_final && settled && !(violated)) ]
 // and the verdict, the strategy and the game (for UPPAAL-TIGA) come out.
+// The run itself is synthesis::run; this file turns flags into its request
+// and its outcome into files, the report and the exit code.
 
 #include <spdlog/spdlog.h>
 #include <sys/resource.h>
@@ -25,11 +27,7 @@
 #include "gotiga/models/text.hpp"
 #include "gotiga/report/synthesis.hpp"
 #include "gotiga/report/synthesis_strategy.hpp"
-#include "gotiga/solver/game/solve_query.hpp"
-#include "gotiga/solver/game/strategy.hpp"
-#include "gotiga/synthesis/exactness.hpp"
-#include "gotiga/synthesis/recheck.hpp"
-#include "gotiga/synthesis/strategy.hpp"
+#include "gotiga/synthesis/run.hpp"
 
 namespace gotiga::cli {
 namespace {
@@ -89,58 +87,46 @@ int run_synth(const po::variables_map& vm) {
     written.push_back(out);
   }
 
-  const auto solve_start = std::chrono::steady_clock::now();
-  game::SolvedQuery solved;
   // Past --max-states the game is undecided: the report says so, with the
   // states stored by then (exit 3).
+  const bool want_dot = vm.count("dot") > 0;
+  const std::string controller_file = vm.count("controller") ? vm["controller"].as<std::string>() : "";
+  synthesis::Request request{options, !strategy_format.empty() || want_dot,
+                             vm.count("recheck") > 0 || !controller_file.empty()};
+  synthesis::Outcome outcome;
   {
-    const SolveProgress progress(options, !json);
-    solved = game::solve_query(g.system(), g.objective(), options);
+    const SolveProgress progress(request.options, !json);
+    outcome = synthesis::run(g, request);
   }
+  const game::GameResult& result = outcome.solved.result;
   std::string limit;
-  if (solved.result.limit) limit = with_limit_option(solved.result.limit->message, solved.result.limit->kind);
-  const double solve_seconds = models::seconds_since(solve_start);
-  solver::ZoneGraph* graph = solved.graph.get();  // null when the game is undecided
-  const game::GameResult& result = solved.result;
+  if (result.limit) limit = with_limit_option(result.limit->message, result.limit->kind);
+  const std::optional<synthesis::Exactness>& exactness = outcome.exactness;
 
-  std::optional<game::Strategy> strategy;
   std::size_t omitted = 0;
   std::string strategy_output;
-  const bool want_dot = vm.count("dot") > 0;
-  ControllerRequest controller;
-  if (vm.count("controller")) controller.file = vm["controller"].as<std::string>();
-  controller.recheck = vm.count("recheck") > 0 || !controller.file.empty();
-  controller.profile = export_options.profile;
-  controller.independent_check = [&](const game::ClosedLoop& loop) {
-    return synthesis::recheck_constraints(g, loop, options.solver.max_states);
-  };
   report::ControllerReport controller_report;
-  if (limit.empty() && (!strategy_format.empty() || want_dot || controller.recheck)) {
-    strategy = game::extract_strategy(*graph, result);
-    if (controller.recheck) {
-      controller_report = report_controller(*graph, result, *strategy, solved.objective, controller,
-                                            options.solver.max_states);
-      if (controller_report.status == "passed" && !controller.file.empty())
-        written.push_back(controller.file);
-    }
-    const ReadableStrategy shown = report::synthesis_strategy(*graph, g, *strategy, strategy_format);
+  if (outcome.controller) {
+    controller_report = write_controller(*outcome.controller, controller_file, export_options.profile);
+    if (controller_report.status == "passed" && !controller_file.empty()) written.push_back(controller_file);
+  }
+  if (outcome.strategy) {
+    const ReadableStrategy shown =
+        report::synthesis_strategy(*outcome.solved.graph, g, *outcome.strategy, strategy_format);
     strategy_output = shown.text;
     omitted = shown.omitted;
-    if (want_dot) {
-      const std::filesystem::path dir = vm["dot"].as<std::string>();
-      std::error_code ec;
-      std::filesystem::create_directories(dir, ec);
-      if (ec)
-        throw models::InputError({},
-                                 "cannot create the --dot directory " + dir.string() + ": " + ec.message());
-      const bool png = exporters::graphviz_installed();
-      if (!png) spdlog::info("Graphviz (dot) is not installed: writing .dot files only");
-      for (const auto& [name, text] : report::synthesis_dot_files(*graph, g, *strategy))
-        write_dot((dir / name).string(), text, png, written);
-    }
   }
-  std::optional<synthesis::Exactness> exactness;
-  if (limit.empty()) exactness = synthesis::decide_exactness(g, result.winning, options.solver.max_states);
+  if (outcome.strategy && want_dot) {
+    const std::filesystem::path dir = vm["dot"].as<std::string>();
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec)
+      throw models::InputError({}, "cannot create the --dot directory " + dir.string() + ": " + ec.message());
+    const bool png = exporters::graphviz_installed();
+    if (!png) spdlog::info("Graphviz (dot) is not installed: writing .dot files only");
+    for (const auto& [name, text] : report::synthesis_dot_files(*outcome.solved.graph, g, *outcome.strategy))
+      write_dot((dir / name).string(), text, png, written);
+  }
   const bool k_given = !vm["obligations"].defaulted();
   // What to tell the user about K when a lost verdict may be due to it.
   const std::string raise_k = exactness && !exactness->verdict_is_final(result.winning)
@@ -162,7 +148,7 @@ int run_synth(const po::variables_map& vm) {
   // as solve does: the strategy is outside what the export can write; the
   // verdict stands, the requested file is missing).
   const bool controller_ok =
-      !controller.recheck || controller_report.status == "passed" || controller_report.status == "none";
+      !request.controller || controller_report.status == "passed" || controller_report.status == "none";
   const int code = !limit.empty()                          ? exit_internal
                    : controller_report.status == "refused" ? exit_bad_input
                    : !controller_ok                        ? exit_internal
@@ -173,11 +159,11 @@ int run_synth(const po::variables_map& vm) {
                               result.winning,
                               limit,
                               result.states,
-                              {g.times().unfold, g.times().compose, solve_seconds, total_seconds},
+                              {g.times().unfold, g.times().compose, outcome.solved.seconds, total_seconds},
                               peak_memory_kib(),
                               written,
                               controller_report,
-                              strategy ? strategy_format : "",
+                              outcome.strategy ? strategy_format : "",
                               strategy_output,
                               omitted,
                               exactness ? &*exactness : nullptr,

@@ -1,6 +1,6 @@
 #pragma once
 // `--controller FILE` / `--recheck` for the commands that solve games (solve,
-// synth): the controller of a won game built and re-verified
+// synth; synth's is verified by synthesis::run): the controller of a won game built and re-verified
 // (solver/game/verified_controller.hpp), written on success, and reported.
 
 #include <string>
@@ -14,13 +14,16 @@ struct ControllerRequest {
   bool recheck = false;
   std::string file;  // write the closed loop here (after a passed recheck)
   exporters::Profile profile = exporters::Profile::uppaal5;
-  // synth: the constraints through fresh observers (synthesis/recheck.hpp).
-  solver::game::IndependentCheck independent_check;
 };
 
 report::ControllerReport report_controller(solver::ZoneGraph& graph, const solver::game::GameResult& result,
                                            const solver::game::Strategy& strategy,
                                            const solver::game::Objective& objective,
                                            const ControllerRequest& request, std::size_t max_states);
+
+// The reporting half of report_controller: a verified controller written to
+// `file` (if given and the re-verification passed) and reported.
+report::ControllerReport write_controller(const solver::game::VerifiedController& verified,
+                                          const std::string& file, exporters::Profile profile);
 
 }  // namespace gotiga::cli
