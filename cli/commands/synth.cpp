@@ -163,14 +163,15 @@ int run_synth(const po::variables_map& vm) {
   }
   std::optional<synthesis::Exactness> exactness;
   if (limit.empty()) exactness = synthesis::decide_exactness(g, result.winning, options.solver.max_states);
-  const bool k_given = !vm["obligations"].defaulted();
+  const bool k_given = vm.count("obligations") > 0;
   // What to tell the user about K when a lost verdict may be due to it.
-  const std::string raise_k = exactness && !exactness->verdict_is_final(result.winning)
-                                  ? "the verdict 'no controller' is not final: raise K with --obligations " +
-                                        std::to_string(2 * exactness->obligations) +
-                                        " (K = " + std::to_string(exactness->obligations) +
-                                        (k_given ? "" : ", the default") + ")"
-                                  : "";
+  const std::string raise_k =
+      exactness && !exactness->verdict_is_final(result.winning)
+          ? "the verdict 'no controller' is not final: raise K with --obligations " +
+                std::to_string(2 * exactness->obligations) +
+                " (K = " + std::to_string(exactness->obligations) +
+                (k_given ? "" : std::string(", chosen: ") + g.obligation_choice().summary_how()) + ")"
+          : "";
   // A loss that more obligations might turn into a win is no verdict: like a
   // state limit, it is undecided (exit 3), and the message names the flag.
   if (!raise_k.empty())
@@ -247,9 +248,10 @@ const CommandRegistrar registrar{Command{
           "write program, platform, observers and strategy as Graphviz files into this directory (PNG too "
           "when Graphviz is installed)")("algorithm", po::value<std::string>()->default_value("otf"),
                                          "otf (on-the-fly) or backward (naive fixed point)")(
-          "obligations", po::value<int>()->default_value(mtl2ta::ObserverOptions::default_obligations),
+          "obligations", po::value<int>(),
           "K: pending obligations (or remembered positions) per window operator such as F[1,2] under G or "
-          "O[2,5] (docs/observers.md); needing more is an overflow, which counts as a violation")(
+          "O[2,5] (docs/observers.md); needing more is an overflow, which counts as a violation (default: "
+          "chosen per constraint by model checking the plant, at most 4)")(
           "max-states", po::value<std::size_t>()->default_value(0),
           "stop with exit 3 beyond this many symbolic states (0: no limit)")(
           "max-successors", max_successors_value(), max_successors_help)(

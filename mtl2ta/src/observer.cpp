@@ -727,7 +727,7 @@ Observer build(const Constraint& c, int turn, int turn_count, const ObserverOpti
 
   const std::string& prefix = names.prefix;
   Program p(prefix, options.plant_clocks);
-  p.obligations = options.obligations;
+  p.obligations = options.obligations_of(c.name);
   Observer o;
   o.names = names;
   o.constraint_name = c.name;

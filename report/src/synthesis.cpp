@@ -56,6 +56,20 @@ std::string synth_json(const SynthReport& report, int exit_code) {
   for (std::size_t i = 0; i < report.written.size(); ++i)
     j << (i ? ", " : "") << models::json_quoted(report.written[i]);
   j << "]";
+  if (const auto& choice = g.obligation_choice(); !choice.constraints.empty()) {
+    j << ",\n  \"obligations\": {\"k\": " << choice.largest()
+      << ", \"chosen\": " << models::json_quoted(choice.summary_how());
+    if (choice.cap > 0) j << ", \"cap\": " << choice.cap;
+    j << ", \"constraints\": [";
+    for (std::size_t i = 0; i < choice.constraints.size(); ++i) {
+      const auto& c = choice.constraints[i];
+      j << (i ? ", " : "") << "{\"constraint\": " << models::json_quoted(c.name)
+        << ", \"k\": " << c.obligations
+        << ", \"chosen\": " << models::json_quoted(synthesis::ObligationChoice::how_name(c.how))
+        << ", \"reason\": " << models::json_quoted(c.reason) << "}";
+    }
+    j << "]}";
+  }
   if (const synthesis::Exactness* e = report.exactness)
     j << ",\n  \"exactness\": {\"status\": " << models::json_quoted(e->status_name())
       << ", \"summary\": " << models::json_quoted(e->summary()) << ", \"obligations\": " << e->obligations
@@ -83,6 +97,9 @@ SynthText synth_text(const SynthReport& report) {
   for (const auto& o : g.observers().observers)
     out << "constraint  " << o.constraint_name << ": observer with " << o.location_count() << " locations, "
         << o.clocks << " clocks\n";
+  for (const auto& c : g.obligation_choice().constraints)
+    out << "obligations " << c.name << ": K = " << c.obligations << ", "
+        << synthesis::ObligationChoice::how_name(c.how) << " (" << c.reason << ")\n";
   out << "game        " << sizes.processes << " processes, " << sizes.clocks << " clocks, " << report.states
       << " symbolic states explored\n"
       << "objective   " << g.query() << "\n";
@@ -93,8 +110,8 @@ SynthText synth_text(const SynthReport& report) {
                            : "Property is NOT satisfied: no controller can guarantee the objective.\n");
   if (const synthesis::Exactness* e = report.exactness; e && e->has_slots)
     out << "exactness   " << e->summary() << ": " << e->reason
-        << " (obligations per window operator: K = " << e->obligations
-        << (report.obligations_default ? ", the default" : "") << ")\n";
+        << " (obligations per window operator: K = " << e->obligations << ", "
+        << g.obligation_choice().summary_how() << ")\n";
   char timing[160];
   std::snprintf(timing, sizeof timing,
                 "time        %.3f s (unfold %.3f, compose %.3f, solve %.3f), peak memory %ld KiB\n",

@@ -1,7 +1,6 @@
 #include "gotiga/synthesis/exactness.hpp"
 
-#include "gotiga/models/language/checked_system.hpp"
-#include "gotiga/solver/checker/model_checker.hpp"
+#include "gotiga/synthesis/obligation_choice.hpp"
 
 namespace gotiga::synthesis {
 
@@ -31,7 +30,7 @@ const char* Exactness::status_name() const {
 
 Exactness decide_exactness(Game& game, bool winning, std::size_t max_states) {
   Exactness e;
-  e.obligations = game.observer_options().obligations;
+  e.obligations = game.obligation_choice().largest();
   const std::string overflow = game.observers().overflow_predicate();
   e.has_slots = overflow != "false";
   if (!e.has_slots) {
@@ -42,17 +41,11 @@ Exactness decide_exactness(Game& game, bool winning, std::size_t max_states) {
     e.reason = "the controller's plays never overflow (an overflow counts as a violation)";
     return e;
   }
-  models::Query q;
-  q.formula.text = "E<> (" + overflow + ")";
-  q.formula.origin = models::SourceLocation{"<overflow check>", 0, 0, {}};
-  std::vector<models::Query> queries{q};
-  models::Diagnostics diagnostics;
-  const auto checked = models::language::check_queries(game.system(), queries, diagnostics);
-  diagnostics.throw_if_errors();
-  solver::CheckOptions options;
-  options.max_states = max_states;
-  options.want_trace = false;
-  const solver::CheckResult r = solver::check_query(game.system(), checked.at(0), options);
+  if (game.obligation_choice().overflow_unreachable()) {
+    e.reason = "each K was chosen by model checking so that no play of the plant needs more";
+    return e;
+  }
+  const solver::CheckResult r = check_reachable(game.system(), overflow, "<overflow check>", max_states);
   if (r.verdict == solver::Verdict::limit_reached) {
     e.status = Exactness::Status::unknown;
     e.reason = "the search for a reachable overflow stopped at its state limit: " + r.message;

@@ -30,6 +30,7 @@ struct Game::Parts {
   std::vector<mtl2ta::Constraint> constraints;
   mtl2ta::ObserverOptions observer_options;
   mtl2ta::ObserverSet observers;
+  ObligationChoice obligation_choice;
   mtl2ta::CompositionReport composition;
   models::Network network;
   std::vector<TemplateOrigin> template_origins;
@@ -67,6 +68,9 @@ const mtl2ta::ObserverOptions& Game::observer_options() const {
 }
 const mtl2ta::ObserverSet& Game::observers() const {
   return parts_->observers;
+}
+const ObligationChoice& Game::obligation_choice() const {
+  return parts_->obligation_choice;
 }
 const mtl2ta::CompositionReport& Game::composition() const {
   return parts_->composition;
@@ -504,7 +508,18 @@ Game build_game(const Inputs& inputs, models::Diagnostics& diagnostics) {
         if (alone.clocks[c].process < 0)
           game->observer_options.plant_clocks.insert(base_name(alone.clocks[c].name));
     }
-    game->observer_options.obligations = inputs.obligations;
+    if (!local.has_errors()) {
+      if (inputs.obligations > 0) {
+        game->observer_options.obligations = inputs.obligations;
+        game->obligation_choice =
+            given_obligations(game->constraints, game->observer_options, inputs.obligations);
+      } else {
+        game->obligation_choice = choose_obligations(plant, game->constraints, game->observer_options,
+                                                     inputs.obligations_cap, inputs.obligation_search_states);
+        for (const auto& c : game->obligation_choice.constraints)
+          game->observer_options.constraint_obligations[c.name] = c.obligations;
+      }
+    }
     if (!local.has_errors())
       game->observers = mtl2ta::compile_observers(game->constraints, local, game->observer_options);
     local.throw_if_errors();

@@ -12,6 +12,7 @@
 // observed at time 0 (obs_turn starts at 1, observers start committed).
 
 #include <cstdint>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -104,6 +105,13 @@ struct ObserverOptions {
   // under G and O/H/S[a,b], with a > 0 (or an open lower end) and b finite.
   int obligations = default_obligations;
   static constexpr int default_obligations = 2;
+  // Per constraint name: its slots, instead of `obligations` (synthesis
+  // chooses each constraint's K by model checking the plant).
+  std::map<std::string, int> constraint_obligations{};
+  [[nodiscard]] int obligations_of(const std::string& constraint) const {
+    const auto it = constraint_obligations.find(constraint);
+    return it == constraint_obligations.end() ? obligations : it->second;
+  }
 };
 
 // Compiles ground constraints (grounding.hpp). A constraint outside the

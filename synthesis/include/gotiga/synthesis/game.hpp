@@ -19,6 +19,7 @@
 #include "gotiga/mtl2ta/composition.hpp"
 #include "gotiga/mtl2ta/formula.hpp"
 #include "gotiga/mtl2ta/observer.hpp"
+#include "gotiga/synthesis/obligation_choice.hpp"
 
 namespace gotiga::synthesis {
 
@@ -31,7 +32,13 @@ struct Inputs {
   std::string goal_origin = "<goal>";
   std::size_t max_program_locations = 1'000'000;
   // Slots of every bounded-obligation observer (mtl2ta::ObserverOptions::obligations).
-  int obligations = mtl2ta::ObserverOptions::default_obligations;
+  // 0: chosen per constraint by model checking the plant, from 1 up to
+  // `obligations_cap` (obligation_choice.hpp), each check storing at most
+  // `obligation_search_states` states (0: no limit). The budget is its own,
+  // not the game's state limit, so that the same inputs get the same K.
+  int obligations = 0;
+  int obligations_cap = 4;
+  std::size_t obligation_search_states = 50'000;
   // Replaces the objective derived from the inputs (tests: the controller's
   // independent re-check must catch a deliberately wrong one). Empty: derived.
   std::string objective_override;
@@ -61,6 +68,8 @@ class Game {
   [[nodiscard]] const std::vector<mtl2ta::Constraint>& constraints() const;  // ground
   [[nodiscard]] const mtl2ta::ObserverOptions& observer_options() const;  // how the observers were compiled
   [[nodiscard]] const mtl2ta::ObserverSet& observers() const;
+  // The slots of each bounded-obligation observer and how they were chosen.
+  [[nodiscard]] const ObligationChoice& obligation_choice() const;
   [[nodiscard]] const mtl2ta::CompositionReport& composition() const;
   // The combined network; its one query is the objective.
   [[nodiscard]] const models::Network& network() const;
