@@ -119,8 +119,45 @@ class Generator {
         return std::string("(") + past(depth - 1) + " S" + past_interval() + " " + past(depth - 1) + ")";
     }
   }
+  // With `nested_windows`, obligations nest windows in windows: a window
+  // operator's argument is itself a windowed past formula (F[1,2] O(0,3] q,
+  // O[1,2] q U[2,3) (r S[1,2] p)), and windowed G over windowed responses.
+  bool nested_windows = false;
+  std::string windowed_past(int depth) {
+    const std::string inner = past(depth > 0 ? depth - 1 : 0);
+    switch (pick(5)) {
+      case 0:
+        return std::string("O") + window_interval() + " " + inner;
+      case 1:
+        return std::string("H") + window_interval() + " " + inner;
+      case 2:
+        return std::string("(") + past(0) + " & O" + window_interval() + " " + inner + ")";
+      case 3:
+        return std::string("Y") + any_interval() + " O" + window_interval() + " " + inner;
+      default:
+        return std::string("(") + inner + " S" + window_interval() + " " + past(depth > 0 ? depth - 1 : 0) +
+               ")";
+    }
+  }
+  std::string nested_window_obligation(int depth) {
+    switch (pick(5)) {
+      case 0:
+        return std::string("F") + window_interval() + " " + windowed_past(2);
+      case 1:
+        return std::string("(") + windowed_past(1) + " U" + window_interval() + " " + windowed_past(2) + ")";
+      case 2:
+        return std::string("G") + window_interval() + " (" + past(1) + " -> F" + window_interval() + " " +
+               windowed_past(1) + ")";
+      case 3:
+        return std::string("!F") + window_interval() + " " + windowed_past(2);
+      default:
+        return std::string("G") + window_interval() + " " +
+               (depth > 0 ? nested_window_obligation(depth - 1) : windowed_past(2));
+    }
+  }
   // A universal obligation (holds at every position it is asked at).
   std::string obligation(int depth) {
+    if (nested_windows && pick(2)) return nested_window_obligation(depth);
     if (depth == 0) return past(2);
     switch (pick(11)) {
       case 8:

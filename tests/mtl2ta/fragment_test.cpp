@@ -43,6 +43,35 @@ TEST(Fragment, NestedFutureInsideEventually) {
   EXPECT_THAT(e, HasSubstr("nested future operators"));
 }
 
+// Windows inside windows: the argument of a window operator may be any past
+// or state formula, windowed past operators included, and windowed G
+// pastifies over windowed responses; a future formula inside F or U is refused
+// naming it.
+TEST(Fragment, WindowsNestPastFormulasAndPastifiedWindows) {
+  for (const char* f :
+       {"G (p -> F[1,3] (q S r))", "G (p -> F[1,2] (q && O[1,2] r))", "G (p -> F[1,3] H[1,2] q)",
+        "G (p -> (O[1,2] q U[1,3] r))", "G (p -> G[1,3] O[1,2] q)", "G (O[1,2] p -> F[1,2] q)",
+        "G (p -> O[1,2] (q S[1,2] r))", "G H[1,3] O[1,2] q", "G (p -> G[1,3] F[1,2] q)",
+        "G (p -> F[1,3] Y[1,2] q)", "G (p -> G[1,3] (q -> (r U[2,3] O(0,1] p)))"}) {
+    std::string error;
+    Observer o = observer_of(ground_constraint(f), &error);
+    ASSERT_TRUE(error.empty()) << f << ": " << error;
+    EXPECT_FALSE(o.overflow_variable.empty()) << f;
+  }
+  // At the top level one request, one clock: no slots.
+  std::string error;
+  EXPECT_TRUE(observer_of(ground_constraint("F[1,3] O[0,2] q"), &error).overflow_variable.empty()) << error;
+  EXPECT_TRUE(error.empty()) << error;
+  for (const auto& [f, sub] : std::vector<std::pair<const char*, const char*>>{
+           {"G (p -> F[1,3] (q U r))", "the future formula '(q U r)' inside F"},
+           {"F[1,3] (q U[1,2] r)", "the future formula '(q U[1,2] r)' inside F"},
+           {"G (p -> F[1,3] F[1,2] q)", "the future formula 'F[1,2] q' inside F"},
+           {"G (p -> (F[1,2] q U[1,3] r))", "the future formula 'F[1,2] q' inside U"},
+           {"G (p -> O[1,2] F[1,3] q)", "future operator (U, F, G) inside a past operator"}}) {
+    EXPECT_THAT(rejection_of(f), HasSubstr(sub)) << f;
+  }
+}
+
 TEST(Fragment, DisjunctionOfTwoFutureObligations) {
   EXPECT_THAT(rejection_of("G (F[0,2] p | F[0,3] q)"), HasSubstr("disjunction of two future obligations"));
 }

@@ -27,9 +27,11 @@ struct Counts {
   int formulas = 0, windowed = 0, prefixes = 0, violations = 0, overflowed = 0, exact_after_overflow_free = 0;
 };
 
-void run_obligation_differential(ObserverShape shape, std::uint64_t seed, int count, Counts& counts) {
+void run_obligation_differential(ObserverShape shape, std::uint64_t seed, int count, Counts& counts,
+                                 bool nested = false) {
   Generator gen(static_cast<unsigned>(seed));
   gen.windows = true;
+  gen.nested_windows = nested;
   constexpr int max_length = 9;
   for (int k = 0; k < count; ++k) {
     const std::string text = gen.top(2);
@@ -107,6 +109,21 @@ TEST(ObligationDifferential, ChainedWindowObserversAgreeWithTheEvaluatorUntilThe
   Counts counts;
   run_obligation_differential(ObserverShape::chain, 20270118, 250, counts);
   expect_substantial(counts, "obligations, chain");
+}
+
+// Windows nested in windows: the argument of a window operator is a windowed
+// past formula, windowed G over windowed responses (docs/observers.md,
+// "Nesting").
+TEST(ObligationDifferential, NestedWindowObserversAgreeWithTheEvaluatorUntilTheyOverflow) {
+  Counts counts;
+  run_obligation_differential(ObserverShape::collapsed, 20270119, 500, counts, true);
+  expect_substantial(counts, "nested windows");
+}
+
+TEST(ObligationDifferential, ChainedNestedWindowObserversAgreeWithTheEvaluatorUntilTheyOverflow) {
+  Counts counts;
+  run_obligation_differential(ObserverShape::chain, 20270120, 150, counts, true);
+  expect_substantial(counts, "nested windows, chain");
 }
 
 }  // namespace
