@@ -24,6 +24,7 @@
 #include "gotiga/models/text.hpp"
 #include "gotiga/mtl2ta/composition.hpp"
 #include "gotiga/mtl2ta/grounding.hpp"
+#include "gotiga/mtl2ta/local_atoms.hpp"
 #include "gotiga/mtl2ta/observer.hpp"
 #include "gotiga/mtl2ta/observer_file.hpp"
 #include "gotiga/mtl2ta/parser.hpp"
@@ -32,9 +33,10 @@
 namespace gotiga::cli {
 namespace {
 
-// Identifier atoms must be fluents or globals of the platform.
+// Identifier atoms must be fluents or globals of the platform; with `set`,
+// its location atoms {P.l} locations of the platform.
 void check_against_platform(const std::vector<mtl2ta::Constraint>& constraints,
-                            const mtl2ta::ObserverSet& set, const models::Network& platform,
+                            const mtl2ta::ObserverSet* set, const models::Network& platform,
                             const std::string& platform_file, models::Diagnostics& diagnostics) {
   models::language::TypeNames types;
   std::set<std::string> globals;
@@ -49,8 +51,9 @@ void check_against_platform(const std::vector<mtl2ta::Constraint>& constraints,
                                        "' is neither a fluent of the program nor a global of the platform " +
                                        platform_file);
     }
+  if (!set) return;
   models::Network copy = platform;  // location atoms {P.l} are resolved (and checked) by the composition
-  mtl2ta::compose_observers(copy, set, diagnostics);
+  mtl2ta::compose_observers(copy, *set, diagnostics);
 }
 
 int run_mtl(const po::variables_map& vm) {
@@ -83,6 +86,15 @@ int run_mtl(const po::variables_map& vm) {
     const auto platform_file = vm["platform"].as<std::string>();
     platform = importers::read_uppaal_xml_file(platform_file, diagnostics);
     file_inputs.platform = &platform;
+    // {Arm.x > 3}: the template-local names atoms read become globals.
+    if (!diagnostics.has_errors()) {
+      models::Diagnostics local_atoms;
+      mtl2ta::move_atom_locals(platform, constraints, local_atoms);
+      // After an error there, the identifier atoms are still checked.
+      if (local_atoms.has_errors())
+        check_against_platform(constraints, nullptr, platform, platform_file, diagnostics);
+      diagnostics.merge(local_atoms);
+    }
     if (!diagnostics.has_errors()) {
       // Atoms comparing the platform's clocks ({x > 3}) become guards of the observers.
       mtl2ta::ObserverOptions observer_options;
@@ -91,7 +103,7 @@ int run_mtl(const po::variables_map& vm) {
         if (checked.clocks[c].process < 0) observer_options.plant_clocks.insert(checked.clocks[c].name);
       set = mtl2ta::compile_observers(constraints, diagnostics, observer_options);
       if (!diagnostics.has_errors())
-        check_against_platform(constraints, set, platform, platform_file, diagnostics);
+        check_against_platform(constraints, &set, platform, platform_file, diagnostics);
     }
   } else {
     set = mtl2ta::compile_observers(constraints, diagnostics);

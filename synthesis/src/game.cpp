@@ -14,6 +14,7 @@
 #include "gotiga/models/stopwatch.hpp"
 #include "gotiga/models/text.hpp"
 #include "gotiga/mtl2ta/grounding.hpp"
+#include "gotiga/mtl2ta/local_atoms.hpp"
 #include "gotiga/mtl2ta/parser.hpp"
 #include "gotiga/solver/semantics/zone_graph.hpp"
 #include "gotiga/synthesis/recheck.hpp"
@@ -499,7 +500,12 @@ Game build_game(const Inputs& inputs, models::Diagnostics& diagnostics) {
     if (game->program) vocabulary = mtl_vocabulary(*game->program->theory);
     auto parsed = mtl2ta::parse_constraint_file(inputs.constraints_file, local);
     if (!local.has_errors()) game->constraints = mtl2ta::ground_all(parsed, vocabulary, local);
+    // {Arm.x > 3}: the template-local names atoms read become globals
+    // (after an error there, the identifier atoms are still checked).
+    models::Diagnostics atom_locals;
+    if (!local.has_errors()) mtl2ta::move_atom_locals(plant, game->constraints, atom_locals);
     if (!local.has_errors()) check_identifier_atoms(game->constraints, globals, with_program, local);
+    local.merge(atom_locals);
     if (!local.has_errors()) {
       // Checked before the composition changes the network it points into.
       lang::CheckedSystem alone = lang::check_network(plant, local);

@@ -8,7 +8,7 @@
 // platform booleans and a global clock) and random MTL constraints over the
 // whole supported fragment (mtl2ta's formula generator, its atoms p, q, r
 // replaced by fluents, Perf(..), occ(..), platform booleans, location atoms
-// and clock atoms).
+// and clock atoms, global or local to the platform's template).
 
 #include <random>
 #include <regex>
@@ -26,7 +26,8 @@ struct PipelineInstance {
 };
 
 struct PipelineOptions {
-  bool clock_atoms = true;  // `{gc > 2}` atoms over the platform's global clock
+  // `{gc > 2}`, `{R.x > 2}` atoms over the platform's global clock and R's local one
+  bool clock_atoms = true;
 };
 
 class PipelineGenerator {
@@ -73,7 +74,8 @@ class PipelineGenerator {
     std::string p;
     p += "symbol domain Obj = { " + std::string(objects_.size() == 2 ? "a, b" : "a") + " }\n";
     p += "bool fluent Done(Obj o) {\ninitially:\n    (o) = false;\n}\n";
-    p += std::string("bool fluent Ready() {\ninitially:\n    () = ") + (pick(2) ? "true" : "false") + ";\n}\n";
+    p +=
+        std::string("bool fluent Ready() {\ninitially:\n    () = ") + (pick(2) ? "true" : "false") + ";\n}\n";
     p += "bool fluent Busy() {\ninitially:\n    () = false;\n}\n";
     p += "action work(Obj o) {\n";
     // Rarely unbounded: the environment may then hold the action forever.
@@ -182,14 +184,16 @@ class PipelineGenerator {
     }
     for (int l : exits_)
       x += "<transition" + std::string(pick(2) ? " controllable=\"false\"" : "") + "><source ref=\"r" +
-           std::to_string(l) + "\"/><target ref=\"r0\"/><label kind=\"assignment\">x = 0</label></transition>\n";
+           std::to_string(l) +
+           "\"/><target ref=\"r0\"/><label kind=\"assignment\">x = 0</label></transition>\n";
     exits_.clear();
     const int edges = locations_ + pick(locations_ + 1);
     bool sent = false;
     for (int e = 0; e < edges; ++e) {
       const int s = pick(locations_), t = pick(locations_);
       std::string labels;
-      if (pick(3) != 0) labels += "<label kind=\"guard\">" + xml_escape(clock_guard(pick(4) ? "x" : "gc")) + "</label>";
+      if (pick(3) != 0)
+        labels += "<label kind=\"guard\">" + xml_escape(clock_guard(pick(4) ? "x" : "gc")) + "</label>";
       if (two_templates_ && !sent && pick(3) == 0) {
         labels += "<label kind=\"synchronisation\">sig!</label>";
         sent = true;
@@ -213,7 +217,8 @@ class PipelineGenerator {
       }
       if (!update.empty()) labels += "<label kind=\"assignment\">" + update + "</label>";
       x += "<transition" + std::string(pick(2) ? " controllable=\"false\"" : "") + "><source ref=\"r" +
-           std::to_string(s) + "\"/><target ref=\"r" + std::to_string(t) + "\"/>" + labels + "</transition>\n";
+           std::to_string(s) + "\"/><target ref=\"r" + std::to_string(t) + "\"/>" + labels +
+           "</transition>\n";
     }
     x += "</template>\n";
     std::string system = "system R;";
@@ -222,7 +227,8 @@ class PipelineGenerator {
       x += "<template><name>Lamp</name>\n<location id=\"off\"><name>off</name></location>\n"
            "<location id=\"on\"><name>on</name></location>\n<init ref=\"off\"/>\n"
            "<transition><source ref=\"off\"/><target ref=\"on\"/>"
-           "<label kind=\"synchronisation\">sig?</label><label kind=\"assignment\">ok = true</label></transition>\n"
+           "<label kind=\"synchronisation\">sig?</label><label kind=\"assignment\">ok = "
+           "true</label></transition>\n"
            "<transition controllable=\"false\"><source ref=\"on\"/><target ref=\"off\"/>"
            "<label kind=\"guard\">gc &gt;= 1</label></transition>\n</template>\n";
       system = "system R, Lamp;";
@@ -274,7 +280,8 @@ class PipelineGenerator {
       case 10:
         return two_templates_ ? "{Lamp.on}" : "Perf(move)";
       default:
-        return "{gc > " + std::to_string(pick(4)) + "}";
+        // The global clock, or R's own clock x (a template-local atom).
+        return std::string(pick(2) ? "{gc > " : "{R.x > ") + std::to_string(pick(4)) + "}";
     }
   }
 

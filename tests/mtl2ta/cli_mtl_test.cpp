@@ -129,7 +129,10 @@ TEST(CliMtl, PlatformNamesAreChecked) {
                 ":1:4: error: 'Calibrating' is neither a fluent of the program nor a global of the platform"),
             std::string::npos)
       << r.err;
-  EXPECT_NE(r.err.find("template Arm has no location named 'dancing'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(":1:24: error: the atom reads 'Arm.dancing', but template Arm of process Arm has no "
+                       "location, variable or clock named 'dancing'"),
+            std::string::npos)
+      << r.err;
   for (const auto& f : {platform, good, bad}) std::remove(f.c_str());
 }
 
