@@ -14,6 +14,7 @@
 #include "gotiga/models/stopwatch.hpp"
 #include "gotiga/models/text.hpp"
 #include "gotiga/mtl2ta/grounding.hpp"
+#include "gotiga/mtl2ta/local_atoms.hpp"
 #include "gotiga/mtl2ta/parser.hpp"
 #include "gotiga/solver/semantics/zone_graph.hpp"
 #include "gotiga/synthesis/recheck.hpp"
@@ -30,6 +31,7 @@ struct Game::Parts {
   std::vector<mtl2ta::Constraint> constraints;
   mtl2ta::ObserverOptions observer_options;
   mtl2ta::ObserverSet observers;
+  ObligationChoice obligation_choice;
   mtl2ta::CompositionReport composition;
   models::Network network;
   std::vector<TemplateOrigin> template_origins;
@@ -67,6 +69,9 @@ const mtl2ta::ObserverOptions& Game::observer_options() const {
 }
 const mtl2ta::ObserverSet& Game::observers() const {
   return parts_->observers;
+}
+const ObligationChoice& Game::obligation_choice() const {
+  return parts_->obligation_choice;
 }
 const mtl2ta::CompositionReport& Game::composition() const {
   return parts_->composition;
@@ -495,7 +500,12 @@ Game build_game(const Inputs& inputs, models::Diagnostics& diagnostics) {
     if (game->program) vocabulary = mtl_vocabulary(*game->program->theory);
     auto parsed = mtl2ta::parse_constraint_file(inputs.constraints_file, local);
     if (!local.has_errors()) game->constraints = mtl2ta::ground_all(parsed, vocabulary, local);
+    // {Arm.x > 3}: the template-local names atoms read become globals
+    // (after an error there, the identifier atoms are still checked).
+    models::Diagnostics atom_locals;
+    if (!local.has_errors()) mtl2ta::move_atom_locals(plant, game->constraints, atom_locals);
     if (!local.has_errors()) check_identifier_atoms(game->constraints, globals, with_program, local);
+    local.merge(atom_locals);
     if (!local.has_errors()) {
       // Checked before the composition changes the network it points into.
       lang::CheckedSystem alone = lang::check_network(plant, local);
@@ -504,7 +514,18 @@ Game build_game(const Inputs& inputs, models::Diagnostics& diagnostics) {
         if (alone.clocks[c].process < 0)
           game->observer_options.plant_clocks.insert(base_name(alone.clocks[c].name));
     }
-    game->observer_options.obligations = inputs.obligations;
+    if (!local.has_errors()) {
+      if (inputs.obligations > 0) {
+        game->observer_options.obligations = inputs.obligations;
+        game->obligation_choice =
+            given_obligations(game->constraints, game->observer_options, inputs.obligations);
+      } else {
+        game->obligation_choice = choose_obligations(plant, game->constraints, game->observer_options,
+                                                     inputs.obligations_cap, inputs.obligation_search_states);
+        for (const auto& c : game->obligation_choice.constraints)
+          game->observer_options.constraint_obligations[c.name] = c.obligations;
+      }
+    }
     if (!local.has_errors())
       game->observers = mtl2ta::compile_observers(game->constraints, local, game->observer_options);
     local.throw_if_errors();

@@ -3,7 +3,9 @@
 // the synthesis game would compile them: with a platform, its global clocks
 // are the plant clocks the observers may compare ({x > 3}), identifier atoms
 // must be fluents or globals of it, and location atoms ({P.l}) are resolved
-// by composing the observers with a copy of it.
+// by composing the observers with a copy of it. The template-local names that
+// atoms read ({Arm.x > 3}) are moved to the platform's globals first, so the
+// caller's platform is the one the observers fit.
 
 #include <string>
 #include <vector>
@@ -17,8 +19,8 @@ namespace gotiga::synthesis {
 
 // `platform` may be null (no platform given); `platform_file` names it in
 // diagnostics. Errors go to `diagnostics`; the set is then incomplete.
-mtl2ta::ObserverSet compile_observers_for(const std::vector<mtl2ta::Constraint>& constraints,
-                                          const models::Network* platform, const std::string& platform_file,
+mtl2ta::ObserverSet compile_observers_for(std::vector<mtl2ta::Constraint>& constraints,
+                                          models::Network* platform, const std::string& platform_file,
                                           models::Diagnostics& diagnostics);
 
 }  // namespace gotiga::synthesis
