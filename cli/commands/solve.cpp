@@ -17,6 +17,7 @@
 #include "gotiga/cli/limit_options.hpp"
 #include "gotiga/cli/logging.hpp"
 #include "gotiga/cli/model_input.hpp"
+#include "gotiga/cli/query_kinds.hpp"
 #include "gotiga/exporters/uppaal_xml.hpp"
 #include "gotiga/models/text.hpp"
 #include "gotiga/report/query_answer.hpp"
@@ -125,7 +126,9 @@ int run_solve(const po::variables_map& vm) {
           game::check_game_restrictions(model->system);
           restrictions_checked = true;
         }
-        answer = solve_control(model->system, *q, options, strategy_format, controller);
+        answer = has_own_solver(q->kind)
+                     ? answer_query_kind(model->system, *q, options, strategy_format, controller.recheck)
+                     : solve_control(model->system, *q, options, strategy_format, controller);
       } else if (q->kind == lang::QueryKind::unsupported) {
         answer.status = "refused";
         answer.message = q->refusal;

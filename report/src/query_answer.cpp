@@ -17,6 +17,7 @@ std::string answer_verdict_text(const QueryAnswer& a) {
     out << "Property is UNDECIDED: " << a.message << " (" << a.states << " symbolic states stored)\n";
   else
     out << "Property is not checked: " << a.message << "\n";
+  out << a.detail_text;
   return out.str();
 }
 
@@ -33,6 +34,7 @@ std::string answer_json(const QueryAnswer& a) {
       << ", \"status\": " << models::json_quoted(a.status) << ", \"states\": " << a.states
       << ", \"seconds\": " << a.seconds << ", \"cpu_seconds\": " << a.cpu_seconds;
   if (!a.message.empty()) out << ", \"message\": " << models::json_quoted(a.message);
+  if (!a.detail_json.empty()) out << ", " << a.detail_json;
   if (!a.strategy_json.empty()) out << ",\n     \"strategy\": " << a.strategy_json;
   if (!a.controller_json.empty())
     out << ",\n     \"recheck\": " << a.controller_json;

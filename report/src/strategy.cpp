@@ -14,8 +14,6 @@ using solver::game::Strategy;
 using solver::game::transition_text;
 using solver::game::within_invariants;
 
-namespace {
-
 std::string state_text(const ZoneGraph& graph, DiscreteId discrete) {
   const auto& system = graph.system();
   const auto locations = graph.store().locations(discrete);
@@ -31,8 +29,6 @@ std::string state_text(const ZoneGraph& graph, DiscreteId discrete) {
   }
   return s;
 }
-
-}  // namespace
 
 std::string strategy_text(ZoneGraph& graph, const Strategy& unrestricted) {
   const Strategy strategy = within_invariants(graph, unrestricted);

@@ -1003,7 +1003,7 @@ class Parser {
     if (t.is("E") && peek(1).is("<>")) {
       next();
       next();
-      if (at("control")) return refuse(q, "E<> control: (cooperative strategies)");
+      if (at("control")) return cooperative_query(q);
       q.kind = QuerySyntaxKind::E_reach;
       q.p = ExprShared(expression());
       return finish_query(q);
@@ -1064,6 +1064,20 @@ class Parser {
     }
     if (at("E") && (peek(1).is("<>") || peek(1).is("["))) return refuse(q, "control: E<> / E[]");
     fail("expected A<>, A[] or A[ p U q ] / A[ p W q ] after control:");
+  }
+  // E<> control: A<> q / A[ p U q ]: the environment helps the controller.
+  void cooperative_query(QuerySyntax& q) {
+    next();
+    expect(":", "':' after control");
+    if (at("A") && peek(1).is("[") && peek(2).is("]"))
+      return refuse(q, "E<> control: A[] (cooperative safety)");
+    control_query(q);
+    if (q.kind == QuerySyntaxKind::control_reach)
+      q.kind = QuerySyntaxKind::cooperative_reach;
+    else if (q.kind == QuerySyntaxKind::control_until)
+      q.kind = QuerySyntaxKind::cooperative_until;
+    else if (q.kind == QuerySyntaxKind::control_weak_until)
+      refuse(q, "E<> control: A[ p W q ] (cooperative safety)");
   }
   void until_query(QuerySyntax& q, bool control) {
     ExprPtr p = expression();

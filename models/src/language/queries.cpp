@@ -23,6 +23,10 @@ const char* query_kind_name(QueryKind kind) {
       return "control: A[ U ]";
     case QueryKind::control_weak_until:
       return "control: A[ W ]";
+    case QueryKind::cooperative_reach:
+      return "E<> control: A<>";
+    case QueryKind::cooperative_until:
+      return "E<> control: A[ U ]";
     case QueryKind::unsupported:
       return "unsupported";
   }
@@ -31,7 +35,12 @@ const char* query_kind_name(QueryKind kind) {
 
 bool is_control_query(QueryKind kind) {
   return kind == QueryKind::control_reach || kind == QueryKind::control_safety ||
-         kind == QueryKind::control_until || kind == QueryKind::control_weak_until;
+         kind == QueryKind::control_until || kind == QueryKind::control_weak_until ||
+         is_cooperative_query(kind);
+}
+
+bool is_cooperative_query(QueryKind kind) {
+  return kind == QueryKind::cooperative_reach || kind == QueryKind::cooperative_until;
 }
 
 namespace {
@@ -55,6 +64,10 @@ QueryKind map_kind(QuerySyntaxKind k) {
       return QueryKind::control_until;
     case QuerySyntaxKind::control_weak_until:
       return QueryKind::control_weak_until;
+    case QuerySyntaxKind::cooperative_reach:
+      return QueryKind::cooperative_reach;
+    case QuerySyntaxKind::cooperative_until:
+      return QueryKind::cooperative_until;
     case QuerySyntaxKind::unsupported:
       return QueryKind::unsupported;
   }

@@ -25,20 +25,11 @@ void refuse(const lang::CheckedQuery& q, const std::string& why) {
 CheckResult check_query(const lang::CheckedSystem& system, const lang::CheckedQuery& query,
                         const CheckOptions& options) {
   using K = lang::QueryKind;
-  switch (query.kind) {
-    case K::control_reach:
-    case K::control_safety:
-    case K::control_until:
-    case K::control_weak_until:
-      refuse(query, std::string("'") + lang::query_kind_name(query.kind) +
-                        "' is a timed-game query: solve it with `gotiga solve`, not `gotiga verify`");
-      break;
-    case K::unsupported:
-      refuse(query, query.refusal.empty() ? "unsupported query kind" : query.refusal);
-      break;
-    default:
-      break;
-  }
+  if (lang::is_control_query(query.kind))
+    refuse(query, std::string("'") + lang::query_kind_name(query.kind) +
+                      "' is a timed-game query: solve it with `gotiga solve`, not `gotiga verify`");
+  if (query.kind == K::unsupported)
+    refuse(query, query.refusal.empty() ? "unsupported query kind" : query.refusal);
   const bool liveness =
       query.kind == K::E_always || query.kind == K::A_eventually || query.kind == K::leads_to;
   if (liveness && (query.uses_deadlock || query.p.has_deadlock || query.q.has_deadlock))

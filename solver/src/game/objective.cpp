@@ -13,10 +13,12 @@ Objective objective_of(const lang::CheckedQuery& query) {
     throw models::InputError(query.where, "'deadlock' is not supported in control: objectives");
   switch (query.kind) {
     case lang::QueryKind::control_reach:
+    case lang::QueryKind::cooperative_reach:  // the game the environment may help in
       o.kind = ObjectiveKind::reachability;
       o.goal = &query.p;
       break;
     case lang::QueryKind::control_until:
+    case lang::QueryKind::cooperative_until:
       o.kind = ObjectiveKind::reachability;
       o.stay = &query.p;
       o.goal = &query.q;

@@ -2,19 +2,30 @@
 
 #include <chrono>
 
+#include "gotiga/models/diagnostics.hpp"
+
 namespace gotiga::solver::game {
 
-SolvedQuery solve_query(const models::language::CheckedSystem& system,
-                        const models::language::CheckedQuery& query, const QueryOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  SolvedQuery solved;
+ZoneGraphOptions game_graph_options(const models::language::CheckedQuery& query,
+                                    const QueryOptions& options) {
   ZoneGraphOptions graph_options;
   // Any finite cover closed under successors is sound here (winning sets are
   // computed exactly on each zone), so the coarsest abstraction is used.
   graph_options.extrapolation = Extrapolation::lu_bounds;
   graph_options.extra_constraints = {&query.p, &query.q};
   graph_options.max_successors = options.max_successors;
-  solved.graph = std::make_unique<ZoneGraph>(system, graph_options);
+  return graph_options;
+}
+
+SolvedQuery solve_query(const models::language::CheckedSystem& system,
+                        const models::language::CheckedQuery& query, const QueryOptions& options) {
+  if (models::language::is_cooperative_query(query.kind))
+    throw models::InputError(query.where,
+                             "a cooperative query (E<> control:) is not a game the controller wins alone: it "
+                             "has no strategy to play or export (solve_cooperative answers it)");
+  const auto start = std::chrono::steady_clock::now();
+  SolvedQuery solved;
+  solved.graph = std::make_unique<ZoneGraph>(system, game_graph_options(query, options));
   solved.objective = objective_of(query);
   SolverOptions solver_options = options.solver;
   solver_options.backward_first = options.priority == Priority::automatic

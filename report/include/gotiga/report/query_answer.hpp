@@ -18,6 +18,9 @@ struct QueryAnswer {
   double seconds = 0;      // wall-clock time
   double cpu_seconds = 0;  // CPU time of this process
   std::string strategy_text, strategy_json;
+  // What a query kind answers beyond the verdict (cooperative, time-optimal):
+  // a paragraph printed after the verdict, and members added to the JSON object.
+  std::string detail_text, detail_json;
   // Controller export and re-verification (report/controller.hpp).
   std::string controller_status;  // "", "passed", "failed", "limit", "refused", "none" (game lost)
   std::string controller_message;

@@ -15,5 +15,7 @@ std::string strategy_json(solver::ZoneGraph& graph, const solver::game::Strategy
 // Graphviz: one node per discrete state (labelled with where to wait), one
 // edge per rule "take transition" (labelled with its zone and transition).
 std::string strategy_dot(solver::ZoneGraph& graph, const solver::game::Strategy& strategy);
+// "( Main.L0 ) n=1": a discrete state as the strategy printers name it.
+std::string state_text(const solver::ZoneGraph& graph, solver::DiscreteId discrete);
 
 }  // namespace gotiga::report

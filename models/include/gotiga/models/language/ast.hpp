@@ -327,6 +327,8 @@ enum class QuerySyntaxKind {
   control_safety,
   control_until,
   control_weak_until,
+  cooperative_reach,  // E<> control: A<> q
+  cooperative_until,  // E<> control: A[ p U q ]
   unsupported,
 };
 

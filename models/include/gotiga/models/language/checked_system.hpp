@@ -253,12 +253,17 @@ enum class QueryKind {
   control_safety,      // control: A[] p
   control_until,       // control: A[ p U q ]
   control_weak_until,  // control: A[ p W q ]
+  cooperative_reach,   // E<> control: A<> p (the environment helps)
+  cooperative_until,   // E<> control: A[ p U q ]
   unsupported,         // parsed far enough to be named (see CheckedQuery::refusal)
 };
 
 [[nodiscard]] const char* query_kind_name(QueryKind kind);
-// A timed-game (`control:`) query, solved by `gotiga solve` rather than checked.
+// A timed-game (`control:`) query, solved by `gotiga solve` rather than checked
+// (cooperative ones too).
 [[nodiscard]] bool is_control_query(QueryKind kind);
+// E<> control: ...: a cooperative game, where the environment helps.
+[[nodiscard]] bool is_cooperative_query(QueryKind kind);
 
 struct CheckedQuery {
   std::int32_t index = 0;  // position in the input vector

@@ -37,6 +37,10 @@ struct SolvedQuery {
   double seconds = 0;  // wall-clock time of building the graph and solving
 };
 
+// The zone graph's options for a game on `query`: Extra_LU+ with the query's
+// clock constants in its bounds (every solver of control: queries uses them).
+ZoneGraphOptions game_graph_options(const models::language::CheckedQuery& query, const QueryOptions& options);
+
 // Solves `query` (a control: query) on `system`. Throws models::ResourceLimit
 // past options.solver.max_states, ModelError on run-time errors of the model
 // and on games the solver does not support (check_game_restrictions is the

@@ -1,0 +1,55 @@
+#include "gotiga/cli/query_kinds.hpp"
+
+#include "gotiga/cli/game_options.hpp"
+#include "gotiga/models/diagnostics.hpp"
+#include "gotiga/report/cooperative.hpp"
+
+namespace gotiga::cli {
+
+namespace lang = models::language;
+namespace game = solver::game;
+
+bool has_own_solver(lang::QueryKind kind) {
+  return lang::is_cooperative_query(kind);
+}
+
+namespace {
+
+report::QueryAnswer answer_cooperative(const lang::CheckedSystem& system, const lang::CheckedQuery& query,
+                                       game::QueryOptions options, const std::string& strategy_format,
+                                       bool recheck) {
+  if (strategy_format == "dot")
+    throw models::InputError(query.where,
+                             "--strategy dot is not available for cooperative queries (E<> "
+                             "control:); use text or json");
+  report::QueryAnswer answer;
+  answer.query = &query;
+  game::SolvedCooperative solved = [&] {
+    const SolveProgress progress(options, true);
+    return game::solve_cooperative(system, query, options);
+  }();
+  answer.status = solved.possible ? "satisfied" : "not_satisfied";
+  answer.states = solved.states;
+  answer.detail_text = report::cooperative_verdict_text(solved);
+  answer.detail_json = report::cooperative_verdict_json(solved);
+  if (strategy_format == "text") answer.strategy_text = report::cooperative_strategy_text(solved);
+  if (!strategy_format.empty()) answer.strategy_json = report::cooperative_strategy_json(solved);
+  if (recheck) {
+    answer.controller_status = "refused";
+    answer.controller_message =
+        "a cooperative query (E<> control:) has no controller to re-check: it may rely on the environment's "
+        "help";
+  }
+  answer.seconds = solved.seconds;
+  return answer;
+}
+
+}  // namespace
+
+report::QueryAnswer answer_query_kind(const lang::CheckedSystem& system, const lang::CheckedQuery& query,
+                                      game::QueryOptions options, const std::string& strategy_format,
+                                      bool recheck) {
+  return answer_cooperative(system, query, std::move(options), strategy_format, recheck);
+}
+
+}  // namespace gotiga::cli

@@ -1,0 +1,79 @@
+// `gotiga solve` on the query kinds beyond the plain control: games: their
+// verdicts, text and JSON, exit codes, and the refusals of the kinds not
+// supported (by name, at the query's position, exit 2).
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "support/run_command.hpp"
+#include "support/temp_dir.hpp"
+
+using gotiga::testing::run_gotiga;
+using gotiga::testing::TempDir;
+
+namespace {
+
+// P: A -(controller, x<=1)-> Goal, A -(environment, x>1)-> Goal; Dead: no way out.
+const std::string model =
+    "<nta>\n<declaration></declaration>\n<template>\n<name>P</name>\n<declaration>clock x;</declaration>\n"
+    "<location id=\"a\"><name>A</name></location>\n<location id=\"g\"><name>Goal</name></location>\n"
+    "<location id=\"d\"><name>Dead</name></location>\n<init ref=\"a\"/>\n"
+    "<transition><source ref=\"a\"/><target ref=\"g\"/><label kind=\"guard\">x&lt;=1</label></transition>\n"
+    "<transition controllable=\"false\"><source ref=\"a\"/><target ref=\"g\"/>"
+    "<label kind=\"guard\">x&gt;1</label></transition>\n"
+    "</template>\n<system>system P;</system>\n</nta>\n";
+
+}  // namespace
+
+TEST(SolveQueryKinds, CooperativeVerdictTextAndJson) {
+  TempDir dir;
+  const std::string m = dir.write("m.xml", model);
+  const std::string q = dir.write("m.q", "E<> control: A<> P.Goal\n\nE<> control: A<> P.Dead\n");
+  auto r = run_gotiga("solve " + m + " " + q + " --strategy text");
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;  // the second is not satisfied
+  EXPECT_NE(r.out.find("Query 1: E<> control: A<> P.Goal\nProperty is satisfied.\nWinning is guaranteed: the "
+                       "controller wins alone from the initial state.\n"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(
+      r.out.find("Winning is guaranteed in (P.x <= 1).\nWinning is possible in (1 < P.x).\nWhen you are in "
+                 "(1 < P.x),\n  hope the environment takes transition P.A->P.Goal"),
+      std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("Query 2: E<> control: A<> P.Dead\nProperty is NOT satisfied.\n"), std::string::npos)
+      << r.out;
+
+  auto j = run_gotiga("solve " + m + " " + q + " --query 1 --json --strategy json");
+  EXPECT_EQ(j.exit_code, 0) << j.err;
+  EXPECT_NE(j.out.find("\"kind\": \"E<> control: A<>\", \"status\": \"satisfied\""), std::string::npos)
+      << j.out;
+  EXPECT_NE(j.out.find("\"guaranteed\": true, \"possible\": true"), std::string::npos) << j.out;
+  EXPECT_NE(j.out.find("\"possible\": \"(1 < P.x)\", \"rules\": [{\"zone\": \"(1 < P.x)\", \"action\": "
+                       "\"P.A->P.Goal { x>1, tau, 1 }\", \"player\": \"environment\"}]"),
+            std::string::npos)
+      << j.out;
+}
+
+TEST(SolveQueryKinds, CooperativeOnlyPossibleFromTheInitialState) {
+  TempDir dir;
+  const std::string m = dir.write("m.xml", model);
+  // Goal only after x > 1 through A[ P.x > 1 U ... ]: the controller's edge needs x <= 1.
+  const std::string q = dir.write("m.q", "E<> control: A[ P.x > 1 || P.A U P.Goal && P.x > 1 ]\n");
+  auto r = run_gotiga("solve " + m + " " + q);
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(
+      r.out.find("Property is satisfied.\nWinning is only possible: from the initial state the controller "
+                 "needs the environment's help.\n"),
+      std::string::npos)
+      << r.out;
+}
+
+TEST(SolveQueryKinds, CooperativeHasNoControllerToRecheck) {
+  TempDir dir;
+  const std::string m = dir.write("m.xml", model);
+  const std::string q = dir.write("m.q", "E<> control: A<> P.Goal\n");
+  auto r = run_gotiga("solve " + m + " " + q + " --recheck");
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("no controller to re-check"), std::string::npos) << r.err;
+}
