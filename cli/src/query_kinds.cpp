@@ -2,6 +2,7 @@
 
 #include "gotiga/cli/game_options.hpp"
 #include "gotiga/models/diagnostics.hpp"
+#include "gotiga/report/buchi.hpp"
 #include "gotiga/report/cooperative.hpp"
 
 namespace gotiga::cli {
@@ -10,7 +11,7 @@ namespace lang = models::language;
 namespace game = solver::game;
 
 bool has_own_solver(lang::QueryKind kind) {
-  return lang::is_cooperative_query(kind);
+  return lang::is_cooperative_query(kind) || kind == lang::QueryKind::control_buchi;
 }
 
 namespace {
@@ -44,11 +45,39 @@ report::QueryAnswer answer_cooperative(const lang::CheckedSystem& system, const 
   return answer;
 }
 
+report::QueryAnswer answer_buchi(const lang::CheckedSystem& system, const lang::CheckedQuery& query,
+                                 game::QueryOptions options, const std::string& strategy_format,
+                                 bool recheck) {
+  if (strategy_format == "dot")
+    throw models::InputError(query.where,
+                             "--strategy dot is not available for Büchi queries; use text or json");
+  report::QueryAnswer answer;
+  answer.query = &query;
+  const std::unique_ptr<game::SolvedBuchi> solved = [&] {
+    const SolveProgress progress(options, true);
+    return game::solve_buchi(system, query, options);
+  }();
+  answer.status = solved->winning ? "satisfied" : "not_satisfied";
+  answer.states = solved->states;
+  answer.detail_text = report::buchi_verdict_text(*solved);
+  answer.detail_json = report::buchi_verdict_json(*solved);
+  if (strategy_format == "text") answer.strategy_text = report::buchi_winning_text(*solved);
+  if (!strategy_format.empty()) answer.strategy_json = report::buchi_winning_json(*solved);
+  if (recheck) {
+    answer.controller_status = "refused";
+    answer.controller_message = "the controller export and its re-check do not handle Büchi objectives yet";
+  }
+  answer.seconds = solved->seconds;
+  return answer;
+}
+
 }  // namespace
 
 report::QueryAnswer answer_query_kind(const lang::CheckedSystem& system, const lang::CheckedQuery& query,
                                       game::QueryOptions options, const std::string& strategy_format,
                                       bool recheck) {
+  if (query.kind == lang::QueryKind::control_buchi)
+    return answer_buchi(system, query, std::move(options), strategy_format, recheck);
   return answer_cooperative(system, query, std::move(options), strategy_format, recheck);
 }
 

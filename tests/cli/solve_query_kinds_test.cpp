@@ -77,3 +77,33 @@ TEST(SolveQueryKinds, CooperativeHasNoControllerToRecheck) {
   EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
   EXPECT_NE(r.err.find("no controller to re-check"), std::string::npos) << r.err;
 }
+
+TEST(SolveQueryKinds, BuchiVerdictTextAndJson) {
+  TempDir dir;
+  // Q: A -(x>=1, x=0)-> B (left at once) -> A: B again every time unit.
+  const std::string m = dir.write(
+      "q.xml",
+      "<nta>\n<declaration></declaration>\n<template>\n<name>Q</name>\n<declaration>clock x;</declaration>\n"
+      "<location id=\"a\"><name>A</name></location>\n<location id=\"b\"><name>B</name>"
+      "<label kind=\"invariant\">x&lt;=0</label></location>\n<init ref=\"a\"/>\n"
+      "<transition><source ref=\"a\"/><target ref=\"b\"/><label kind=\"guard\">x&gt;=1</label>"
+      "<label kind=\"assignment\">x=0</label></transition>\n"
+      "<transition><source ref=\"b\"/><target ref=\"a\"/></transition>\n"
+      "</template>\n<system>system Q;</system>\n</nta>\n");
+  const std::string q = dir.write("q.q", "control: A[] A<> Q.B\n\ncontrol: A[] (Q.x < 1 && A<> Q.B)\n");
+  auto r = run_gotiga("solve " + m + " " + q + " --strategy text");
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("Query 1: control: A[] A<> Q.B\nProperty is satisfied.\n(Büchi objective; time must "
+                       "diverge"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("State: ( Q.A gotiga_Divergence.Run )\nWinning in "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Query 2: control: A[] (Q.x < 1 && A<> Q.B)\nProperty is NOT satisfied.\n"),
+            std::string::npos)
+      << r.out;
+  auto j = run_gotiga("solve " + m + " " + q + " --query 1 --json");
+  EXPECT_EQ(j.exit_code, 0) << j.err;
+  EXPECT_NE(j.out.find("\"kind\": \"control: A[] A<>\", \"status\": \"satisfied\""), std::string::npos)
+      << j.out;
+  EXPECT_NE(j.out.find("\"fixpoint_rounds\": "), std::string::npos) << j.out;
+}

@@ -22,14 +22,6 @@ namespace game = solver::game;
 
 namespace {
 
-std::unique_ptr<LoadedModel> game_model(std::vector<Loc> locations, std::vector<Edge> edges,
-                                        const std::vector<std::string>& queries) {
-  Tmpl t{"P", "clock x;", std::move(locations), std::move(edges), ""};
-  auto m = load_text(make_xml("", {t}, "system P;"), queries);
-  EXPECT_FALSE(m->diagnostics.has_errors()) << diagnostics_text(m->diagnostics);
-  return m;
-}
-
 game::SolvedCooperative cooperative(const LoadedModel& m, std::size_t k) {
   return game::solve_cooperative(m.system, m.queries.at(k));
 }
@@ -52,8 +44,8 @@ bool holds_at(const zones::Federation& f, std::int64_t twice_x) {
 }  // namespace
 
 TEST(CooperativeQuery, ParsesAsItsOwnKind) {
-  auto m = game_model({{"A", ""}, {"Goal", ""}}, {{"A", "Goal", "", "", "", "", false}},
-                      {"E<> control: A<> P.Goal", "E<> control: A[ not P.A U P.Goal ]"});
+  auto m = one_clock_game({{"A", ""}, {"Goal", ""}}, {{"A", "Goal", "", "", "", "", false}},
+                          {"E<> control: A<> P.Goal", "E<> control: A[ not P.A U P.Goal ]"});
   ASSERT_EQ(m->queries.size(), 2u);
   EXPECT_EQ(m->queries[0].kind, lang::QueryKind::cooperative_reach);
   EXPECT_EQ(m->queries[1].kind, lang::QueryKind::cooperative_until);
@@ -63,16 +55,16 @@ TEST(CooperativeQuery, ParsesAsItsOwnKind) {
 // TIGA manual Fig. 3: the environment is never forced to take its edge into
 // the goal, so the plain game is lost; with its help the goal is reached.
 TEST(CooperativeQuery, EnvironmentEdgeIntoGoalIsOnlyPossible) {
-  auto m = game_model({{"A", ""}, {"Goal", ""}}, {{"A", "Goal", "", "", "", "", false}},
-                      {"E<> control: A<> P.Goal"});
+  auto m = one_clock_game({{"A", ""}, {"Goal", ""}}, {{"A", "Goal", "", "", "", "", false}},
+                          {"E<> control: A<> P.Goal"});
   const auto s = cooperative(*m, 0);
   EXPECT_TRUE(s.possible);
   EXPECT_FALSE(s.guaranteed);
 }
 
 TEST(CooperativeQuery, ControllerEdgeIntoGoalIsGuaranteed) {
-  auto m = game_model({{"A", ""}, {"Goal", ""}}, {{"A", "Goal", "x>=1", "", "", "", true}},
-                      {"E<> control: A<> P.Goal"});
+  auto m = one_clock_game({{"A", ""}, {"Goal", ""}}, {{"A", "Goal", "x>=1", "", "", "", true}},
+                          {"E<> control: A<> P.Goal"});
   const auto s = cooperative(*m, 0);
   EXPECT_TRUE(s.possible);
   EXPECT_TRUE(s.guaranteed);
@@ -82,12 +74,13 @@ TEST(CooperativeQuery, ControllerEdgeIntoGoalIsGuaranteed) {
 // With a second environment edge to Bad at the same bound it may choose Bad:
 // only possible.
 TEST(CooperativeQuery, ForcedEdgeGuaranteesAndTiesLeaveItPossible) {
-  auto forced = game_model({{"A", "x<=2"}, {"Goal", ""}}, {{"A", "Goal", "x>=2", "", "", "", false}},
-                           {"E<> control: A<> P.Goal"});
+  auto forced = one_clock_game({{"A", "x<=2"}, {"Goal", ""}}, {{"A", "Goal", "x>=2", "", "", "", false}},
+                               {"E<> control: A<> P.Goal"});
   EXPECT_TRUE(cooperative(*forced, 0).guaranteed);
-  auto tie = game_model({{"A", "x<=2"}, {"Goal", ""}, {"Bad", ""}},
-                        {{"A", "Goal", "x>=2", "", "", "", false}, {"A", "Bad", "x>=2", "", "", "", false}},
-                        {"E<> control: A<> P.Goal"});
+  auto tie =
+      one_clock_game({{"A", "x<=2"}, {"Goal", ""}, {"Bad", ""}},
+                     {{"A", "Goal", "x>=2", "", "", "", false}, {"A", "Bad", "x>=2", "", "", "", false}},
+                     {"E<> control: A<> P.Goal"});
   const auto s = cooperative(*tie, 0);
   EXPECT_TRUE(s.possible);
   EXPECT_FALSE(s.guaranteed);
@@ -95,8 +88,8 @@ TEST(CooperativeQuery, ForcedEdgeGuaranteesAndTiesLeaveItPossible) {
 
 // Unreachable goal: the environment's edge needs x > 3 and the invariant stops x at 2.
 TEST(CooperativeQuery, GoalBeyondTheInvariantIsNotPossible) {
-  auto m = game_model({{"A", "x<=2"}, {"Goal", ""}}, {{"A", "Goal", "x>3", "", "", "", false}},
-                      {"E<> control: A<> P.Goal"});
+  auto m = one_clock_game({{"A", "x<=2"}, {"Goal", ""}}, {{"A", "Goal", "x>3", "", "", "", false}},
+                          {"E<> control: A<> P.Goal"});
   const auto s = cooperative(*m, 0);
   EXPECT_FALSE(s.possible);
   EXPECT_FALSE(s.guaranteed);
@@ -104,14 +97,14 @@ TEST(CooperativeQuery, GoalBeyondTheInvariantIsNotPossible) {
 
 // A[ p U q ]: the only way to the goal passes through Bad, which violates p.
 TEST(CooperativeQuery, UntilForbidsThePathThroughViolatingStates) {
-  auto m = game_model({{"A", ""}, {"Bad", ""}, {"Goal", ""}},
-                      {{"A", "Bad", "", "", "", "", false}, {"Bad", "Goal", "", "", "", "", false}},
-                      {"E<> control: A[ not P.Bad U P.Goal ]", "E<> control: A<> P.Goal"});
+  auto m = one_clock_game({{"A", ""}, {"Bad", ""}, {"Goal", ""}},
+                          {{"A", "Bad", "", "", "", "", false}, {"Bad", "Goal", "", "", "", "", false}},
+                          {"E<> control: A[ not P.Bad U P.Goal ]", "E<> control: A<> P.Goal"});
   EXPECT_FALSE(cooperative(*m, 0).possible);
   EXPECT_TRUE(cooperative(*m, 1).possible);
   // And a clock bound in p: the goal is taken at x >= 2, p needs x < 2 until then.
-  auto timed = game_model({{"A", ""}, {"Goal", ""}}, {{"A", "Goal", "x>=2", "", "", "", false}},
-                          {"E<> control: A[ P.x < 2 U P.Goal ]", "E<> control: A[ P.x <= 2 U P.Goal ]"});
+  auto timed = one_clock_game({{"A", ""}, {"Goal", ""}}, {{"A", "Goal", "x>=2", "", "", "", false}},
+                              {"E<> control: A[ P.x < 2 U P.Goal ]", "E<> control: A[ P.x <= 2 U P.Goal ]"});
   EXPECT_FALSE(cooperative(*timed, 0).possible);
   EXPECT_TRUE(cooperative(*timed, 1).possible);
 }
@@ -119,9 +112,9 @@ TEST(CooperativeQuery, UntilForbidsThePathThroughViolatingStates) {
 // Per state: the controller's edge wins alone while x <= 1; afterwards only
 // the environment's edge (x > 1) leads to the goal.
 TEST(CooperativeQuery, PerStateGuaranteedAndPossiblePoints) {
-  auto m = game_model({{"A", ""}, {"Goal", ""}},
-                      {{"A", "Goal", "x<=1", "", "", "", true}, {"A", "Goal", "x>1", "", "", "", false}},
-                      {"E<> control: A<> P.Goal"});
+  auto m = one_clock_game({{"A", ""}, {"Goal", ""}},
+                          {{"A", "Goal", "x<=1", "", "", "", true}, {"A", "Goal", "x>1", "", "", "", false}},
+                          {"E<> control: A<> P.Goal"});
   const auto s = cooperative(*m, 0);
   EXPECT_TRUE(s.guaranteed);
   const auto* a = state_of(*m, s, "A");

@@ -35,4 +35,13 @@ inline bool won(const LoadedModel& m, std::size_t k,
   return solve_game(m, k, algorithm).result.winning;
 }
 
+// One template P with clock x (the first location initial), its queries checked.
+inline std::unique_ptr<LoadedModel> one_clock_game(std::vector<Loc> locations, std::vector<Edge> edges,
+                                                   const std::vector<std::string>& queries) {
+  Tmpl t{"P", "clock x;", std::move(locations), std::move(edges), ""};
+  auto m = load_text(make_xml("", {t}, "system P;"), queries);
+  EXPECT_FALSE(m->diagnostics.has_errors()) << diagnostics_text(m->diagnostics);
+  return m;
+}
+
 }  // namespace gotiga::testing

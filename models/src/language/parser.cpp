@@ -1053,6 +1053,13 @@ class Parser {
     }
     if (at("A") && peek(1).is("[") && peek(2).is("]")) {
       next(), next(), next();
+      if (at("A") && peek(1).is("<>")) {  // control: A[] A<> q
+        next(), next();
+        q.kind = QuerySyntaxKind::control_buchi;
+        q.q = ExprShared(expression());
+        return finish_query(q);
+      }
+      if (const std::size_t split = buchi_conjunction(); split != 0) return buchi_with_stay(q, split);
       q.kind = QuerySyntaxKind::control_safety;
       q.p = ExprShared(expression());
       return finish_query(q);
@@ -1064,6 +1071,41 @@ class Parser {
     }
     if (at("E") && (peek(1).is("<>") || peek(1).is("["))) return refuse(q, "control: E<> / E[]");
     fail("expected A<>, A[] or A[ p U q ] / A[ p W q ] after control:");
+  }
+  // At "( p && A<> q )": the position of that '&&' (or 'and'), else 0.
+  std::size_t buchi_conjunction() const {
+    if (!at("(")) return 0;
+    int depth = 0;
+    for (std::size_t i = pos_; i + 2 < tokens_.size(); ++i) {
+      const Token& t = tokens_[i];
+      if (t.is("(") || t.is("[")) ++depth;
+      if (t.is(")") || t.is("]")) {
+        if (--depth == 0) return 0;
+      }
+      if (depth == 1 && (t.is("&&") || t.is("and")) && tokens_[i + 1].is("A") && tokens_[i + 2].is("<>"))
+        return i;
+    }
+    return 0;
+  }
+  // control: A[] (p && A<> q), with the '&&' at `split`: p is parsed as if the
+  // text ended there.
+  void buchi_with_stay(QuerySyntax& q, std::size_t split) {
+    next();  // '('
+    const Token conjunction = tokens_[split];
+    tokens_[split].kind = TokenKind::end;
+    try {
+      q.p = ExprShared(expression());
+    } catch (const ParseFailure&) {
+      tokens_[split] = conjunction;
+      throw;
+    }
+    tokens_[split] = conjunction;
+    if (pos_ != split) fail("expected '&&' before A<> in A[] (p && A<> q)");
+    next(), next(), next();  // '&&' 'A' '<>'
+    q.kind = QuerySyntaxKind::control_buchi;
+    q.q = ExprShared(expression());
+    expect(")", "')' to close A[] (p && A<> q)");
+    finish_query(q);
   }
   // E<> control: A<> q / A[ p U q ]: the environment helps the controller.
   void cooperative_query(QuerySyntax& q) {

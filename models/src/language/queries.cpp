@@ -27,6 +27,8 @@ const char* query_kind_name(QueryKind kind) {
       return "E<> control: A<>";
     case QueryKind::cooperative_until:
       return "E<> control: A[ U ]";
+    case QueryKind::control_buchi:
+      return "control: A[] A<>";
     case QueryKind::unsupported:
       return "unsupported";
   }
@@ -36,7 +38,7 @@ const char* query_kind_name(QueryKind kind) {
 bool is_control_query(QueryKind kind) {
   return kind == QueryKind::control_reach || kind == QueryKind::control_safety ||
          kind == QueryKind::control_until || kind == QueryKind::control_weak_until ||
-         is_cooperative_query(kind);
+         kind == QueryKind::control_buchi || is_cooperative_query(kind);
 }
 
 bool is_cooperative_query(QueryKind kind) {
@@ -68,6 +70,8 @@ QueryKind map_kind(QuerySyntaxKind k) {
       return QueryKind::cooperative_reach;
     case QuerySyntaxKind::cooperative_until:
       return QueryKind::cooperative_until;
+    case QuerySyntaxKind::control_buchi:
+      return QueryKind::control_buchi;
     case QuerySyntaxKind::unsupported:
       return QueryKind::unsupported;
   }
@@ -112,7 +116,7 @@ std::vector<CheckedQuery> check_queries(CheckedSystem& system, const std::vector
     m.query = true;
     m.context = "query";
     try {
-      cq.p = c.compile_constraint(*s.p, scope, m, true);
+      if (s.p) cq.p = c.compile_constraint(*s.p, scope, m, true);
       if (s.q) cq.q = c.compile_constraint(*s.q, scope, m, true);
       cq.uses_deadlock = cq.p.has_deadlock || cq.q.has_deadlock;
       if (cq.uses_deadlock && cq.kind != QueryKind::E_reach && cq.kind != QueryKind::A_safety)

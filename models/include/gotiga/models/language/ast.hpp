@@ -329,6 +329,7 @@ enum class QuerySyntaxKind {
   control_weak_until,
   cooperative_reach,  // E<> control: A<> q
   cooperative_until,  // E<> control: A[ p U q ]
+  control_buchi,      // control: A[] A<> q (p null), control: A[] (p && A<> q)
   unsupported,
 };
 

@@ -255,6 +255,7 @@ enum class QueryKind {
   control_weak_until,  // control: A[ p W q ]
   cooperative_reach,   // E<> control: A<> p (the environment helps)
   cooperative_until,   // E<> control: A[ p U q ]
+  control_buchi,       // control: A[] A<> q, control: A[] (p && A<> q): p always, q infinitely often
   unsupported,         // parsed far enough to be named (see CheckedQuery::refusal)
 };
 
