@@ -132,7 +132,7 @@ int run_solve(const po::variables_map& vm) {
       } else if (q->kind == lang::QueryKind::unsupported) {
         answer.status = "refused";
         answer.message = q->refusal;
-        answer.error_line = "error: " + q->refusal;
+        answer.error_line = models::Diagnostic{models::Severity::error, q->where, q->refusal}.format();
       } else {
         answer = check_plain(model->system, *q, options.solver.max_states, options.max_successors);
       }

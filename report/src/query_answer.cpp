@@ -15,6 +15,8 @@ std::string answer_verdict_text(const QueryAnswer& a) {
     out << "Property is NOT satisfied.\n";
   else if (a.status == "limit")
     out << "Property is UNDECIDED: " << a.message << " (" << a.states << " symbolic states stored)\n";
+  else if (a.query->kind == models::language::QueryKind::unsupported)
+    out << "Query kind not supported: " << a.message << "\n";
   else
     out << "Property is not checked: " << a.message << "\n";
   out << a.detail_text;

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
@@ -106,4 +108,33 @@ TEST(SolveQueryKinds, BuchiVerdictTextAndJson) {
   EXPECT_NE(j.out.find("\"kind\": \"control: A[] A<>\", \"status\": \"satisfied\""), std::string::npos)
       << j.out;
   EXPECT_NE(j.out.find("\"fixpoint_rounds\": "), std::string::npos) << j.out;
+}
+
+// Each query kind not supported yet is refused by name at its position, exit
+// 2; never a syntax error, never "Property is not checked".
+TEST(SolveQueryKinds, UnsupportedKindsAreRefusedByNameAtTheirPosition) {
+  TempDir dir;
+  const std::string m = dir.write("m.xml", model);
+  const std::vector<std::pair<std::string, std::string>> kinds = {
+      {"control_t*(10, 0): A<> P.Goal", "time-optimal queries (control_t*) are not supported yet"},
+      {"control_t*(10): A[ P.A U P.Goal ]", "time-optimal queries (control_t*) are not supported yet"},
+      {"control_t*: A<> P.Goal", "time-optimal queries (control_t*) are not supported yet"},
+      {"{P.x, P.A} control: A<> P.Goal",
+       "partial-observation queries ({o1, ...} control:) are not supported yet"},
+      {"E<> control: A[] P.A", "cooperative safety and Büchi queries"},
+      {"E<> control: A[ P.A W P.Goal ]", "cooperative safety and Büchi queries"},
+  };
+  for (const auto& [formula, message] : kinds) {
+    const std::string q = dir.write("m.q", "control: A<> P.Goal\n\n" + formula + "\n");
+    auto r = run_gotiga("solve " + m + " " + q);
+    EXPECT_EQ(r.exit_code, 2) << formula << "\n" << r.out << r.err;
+    EXPECT_NE(r.err.find(q + ":3:1: error: " + message), std::string::npos) << formula << "\n" << r.err;
+    EXPECT_NE(r.out.find("Query 2: " + formula + "\nQuery kind not supported: " + message), std::string::npos)
+        << formula << "\n"
+        << r.out;
+    EXPECT_EQ(r.out.find("Property is not checked"), std::string::npos) << r.out;
+    EXPECT_EQ(r.err.find("expected"), std::string::npos) << r.err;  // no syntax error
+    // The supported query next to it is still answered.
+    EXPECT_NE(r.out.find("Query 1: control: A<> P.Goal\nProperty is"), std::string::npos) << r.out;
+  }
 }

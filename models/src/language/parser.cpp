@@ -979,9 +979,10 @@ class Parser {
   }
 
   // ---- queries ------------------------------------------------------------------
-  void refuse(QuerySyntax& q, std::string kind) {
+  void refuse(QuerySyntax& q, std::string kind, std::string message = "") {
     q.kind = QuerySyntaxKind::unsupported;
     q.refused_kind = std::move(kind);
+    q.refusal = std::move(message);
   }
   void query_body(QuerySyntax& q) {
     if (at_end()) fail("expected a query");
@@ -990,10 +991,13 @@ class Parser {
     if (t.is("saveStrategy") || t.is("loadStrategy")) return refuse(q, std::string(t.text));
     if (t.is("simulate") || t.is("sup") || t.is("inf") || t.is("bounds") || t.is("Pr") || t.is("minE") ||
         t.is("maxE") || t.is("minPr") || t.is("maxPr") || t.is("simulation") || t.is("refinement") ||
-        t.is("specification") || t.is("consistency") || t.is("implementation") || t.is("control_t") ||
-        t.is("control_t*"))
+        t.is("specification") || t.is("consistency") || t.is("implementation"))
       return refuse(q, std::string(t.text));
-    if (t.is("{")) return refuse(q, "partial observability { ... } control");
+    if (t.is("control_t") || t.is("control_t*"))
+      return refuse(q, "control_t*", "time-optimal queries (control_t*) are not supported yet");
+    if (t.is("{"))
+      return refuse(
+          q, "{ ... } control:", "partial-observation queries ({o1, ...} control:) are not supported yet");
     if (t.is("control")) {
       next();
       expect(":", "':' after control");
@@ -1107,19 +1111,23 @@ class Parser {
     expect(")", "')' to close A[] (p && A<> q)");
     finish_query(q);
   }
+  static constexpr const char* cooperative_safety_refusal =
+      "cooperative safety and Büchi queries (E<> control: A[] ..., E<> control: A[ p W q ]) are not "
+      "supported "
+      "yet";
   // E<> control: A<> q / A[ p U q ]: the environment helps the controller.
   void cooperative_query(QuerySyntax& q) {
     next();
     expect(":", "':' after control");
     if (at("A") && peek(1).is("[") && peek(2).is("]"))
-      return refuse(q, "E<> control: A[] (cooperative safety)");
+      return refuse(q, "E<> control: A[]", cooperative_safety_refusal);
     control_query(q);
     if (q.kind == QuerySyntaxKind::control_reach)
       q.kind = QuerySyntaxKind::cooperative_reach;
     else if (q.kind == QuerySyntaxKind::control_until)
       q.kind = QuerySyntaxKind::cooperative_until;
     else if (q.kind == QuerySyntaxKind::control_weak_until)
-      refuse(q, "E<> control: A[ p W q ] (cooperative safety)");
+      refuse(q, "E<> control: A[ p W q ]", cooperative_safety_refusal);
   }
   void until_query(QuerySyntax& q, bool control) {
     ExprPtr p = expression();

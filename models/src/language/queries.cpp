@@ -106,7 +106,7 @@ std::vector<CheckedQuery> check_queries(CheckedSystem& system, const std::vector
     cq.where = q.formula.origin;
     cq.kind = map_kind(s.kind);
     if (cq.kind == QueryKind::unsupported) {
-      cq.refusal = "query kind '" + s.refused_kind + "' is not supported";
+      cq.refusal = s.refusal.empty() ? "query kind '" + s.refused_kind + "' is not supported" : s.refusal;
       diagnostics.warning(s.where, cq.refusal);
       result.push_back(std::move(cq));
       continue;

@@ -338,6 +338,7 @@ struct QuerySyntax {
   ExprShared p;
   ExprShared q;
   std::string refused_kind;  // kind == unsupported: the name of the query kind ("simulate", "Pr", ...)
+  std::string refusal;       // kind == unsupported: the whole message, if more than "... is not supported"
   SourceLocation where;
 };
 
