@@ -5,12 +5,7 @@
 # symbolic states explored, and the ratio backward/on-the-fly.
 #   bench/games/run-games.sh [build-dir]
 set -euo pipefail
-cd "$(dirname "$0")/../.."
-build="${1:-build}"
-gotiga="$build/bin/gotiga"
-corpus="${GOTIGA_SHARED_DIR:-../shared}/uppaal-corpus/tiga"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+source "$(dirname "$0")/setup.sh" "$@"
 
 run() {  # model query algorithm -> "seconds MB states verdict"
   local out
