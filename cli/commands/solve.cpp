@@ -16,6 +16,7 @@
 #include "gotiga/cli/limit_options.hpp"
 #include "gotiga/cli/logging.hpp"
 #include "gotiga/cli/model_input.hpp"
+#include "gotiga/cli/query_kinds.hpp"
 #include "gotiga/exporters/file_roles.hpp"
 #include "gotiga/exporters/uppaal_xml.hpp"
 #include "gotiga/models/stopwatch.hpp"
@@ -130,11 +131,13 @@ int run_solve(const po::variables_map& vm) {
           game::check_game_restrictions(model->system);
           restrictions_checked = true;
         }
-        answer = solve_control(model->system, *q, options, strategy_format, controller);
+        answer = has_own_solver(q->kind)
+                     ? answer_query_kind(model->system, *q, options, strategy_format, controller.recheck)
+                     : solve_control(model->system, *q, options, strategy_format, controller);
       } else if (q->kind == lang::QueryKind::unsupported) {
         answer.status = "refused";
         answer.message = q->refusal;
-        answer.error_line = "error: " + q->refusal;
+        answer.error_line = models::Diagnostic{models::Severity::error, q->where, q->refusal}.format();
       } else {
         answer = check_plain(model->system, *q, options.solver.max_states, options.max_successors);
       }

@@ -979,9 +979,10 @@ class Parser {
   }
 
   // ---- queries ------------------------------------------------------------------
-  void refuse(QuerySyntax& q, std::string kind) {
+  void refuse(QuerySyntax& q, std::string kind, std::string message = "") {
     q.kind = QuerySyntaxKind::unsupported;
     q.refused_kind = std::move(kind);
+    q.refusal = std::move(message);
   }
   void query_body(QuerySyntax& q) {
     if (at_end()) fail("expected a query");
@@ -990,10 +991,13 @@ class Parser {
     if (t.is("saveStrategy") || t.is("loadStrategy")) return refuse(q, std::string(t.text));
     if (t.is("simulate") || t.is("sup") || t.is("inf") || t.is("bounds") || t.is("Pr") || t.is("minE") ||
         t.is("maxE") || t.is("minPr") || t.is("maxPr") || t.is("simulation") || t.is("refinement") ||
-        t.is("specification") || t.is("consistency") || t.is("implementation") || t.is("control_t") ||
-        t.is("control_t*"))
+        t.is("specification") || t.is("consistency") || t.is("implementation"))
       return refuse(q, std::string(t.text));
-    if (t.is("{")) return refuse(q, "partial observability { ... } control");
+    if (t.is("control_t") || t.is("control_t*"))
+      return refuse(q, "control_t*", "time-optimal queries (control_t*) are not supported yet");
+    if (t.is("{"))
+      return refuse(
+          q, "{ ... } control:", "partial-observation queries ({o1, ...} control:) are not supported yet");
     if (t.is("control")) {
       next();
       expect(":", "':' after control");
@@ -1003,7 +1007,7 @@ class Parser {
     if (t.is("E") && peek(1).is("<>")) {
       next();
       next();
-      if (at("control")) return refuse(q, "E<> control: (cooperative strategies)");
+      if (at("control")) return cooperative_query(q);
       q.kind = QuerySyntaxKind::E_reach;
       q.p = ExprShared(expression());
       return finish_query(q);
@@ -1053,6 +1057,13 @@ class Parser {
     }
     if (at("A") && peek(1).is("[") && peek(2).is("]")) {
       next(), next(), next();
+      if (at("A") && peek(1).is("<>")) {  // control: A[] A<> q
+        next(), next();
+        q.kind = QuerySyntaxKind::control_buchi;
+        q.q = ExprShared(expression());
+        return finish_query(q);
+      }
+      if (const std::size_t split = buchi_conjunction(); split != 0) return buchi_with_stay(q, split);
       q.kind = QuerySyntaxKind::control_safety;
       q.p = ExprShared(expression());
       return finish_query(q);
@@ -1064,6 +1075,59 @@ class Parser {
     }
     if (at("E") && (peek(1).is("<>") || peek(1).is("["))) return refuse(q, "control: E<> / E[]");
     fail("expected A<>, A[] or A[ p U q ] / A[ p W q ] after control:");
+  }
+  // At "( p && A<> q )": the position of that '&&' (or 'and'), else 0.
+  std::size_t buchi_conjunction() const {
+    if (!at("(")) return 0;
+    int depth = 0;
+    for (std::size_t i = pos_; i + 2 < tokens_.size(); ++i) {
+      const Token& t = tokens_[i];
+      if (t.is("(") || t.is("[")) ++depth;
+      if (t.is(")") || t.is("]")) {
+        if (--depth == 0) return 0;
+      }
+      if (depth == 1 && (t.is("&&") || t.is("and")) && tokens_[i + 1].is("A") && tokens_[i + 2].is("<>"))
+        return i;
+    }
+    return 0;
+  }
+  // control: A[] (p && A<> q), with the '&&' at `split`: p is parsed as if the
+  // text ended there.
+  void buchi_with_stay(QuerySyntax& q, std::size_t split) {
+    next();  // '('
+    const Token conjunction = tokens_[split];
+    tokens_[split].kind = TokenKind::end;
+    try {
+      q.p = ExprShared(expression());
+    } catch (const ParseFailure&) {
+      tokens_[split] = conjunction;
+      throw;
+    }
+    tokens_[split] = conjunction;
+    if (pos_ != split) fail("expected '&&' before A<> in A[] (p && A<> q)");
+    next(), next(), next();  // '&&' 'A' '<>'
+    q.kind = QuerySyntaxKind::control_buchi;
+    q.q = ExprShared(expression());
+    expect(")", "')' to close A[] (p && A<> q)");
+    finish_query(q);
+  }
+  static constexpr const char* cooperative_safety_refusal =
+      "cooperative safety and Büchi queries (E<> control: A[] ..., E<> control: A[ p W q ]) are not "
+      "supported "
+      "yet";
+  // E<> control: A<> q / A[ p U q ]: the environment helps the controller.
+  void cooperative_query(QuerySyntax& q) {
+    next();
+    expect(":", "':' after control");
+    if (at("A") && peek(1).is("[") && peek(2).is("]"))
+      return refuse(q, "E<> control: A[]", cooperative_safety_refusal);
+    control_query(q);
+    if (q.kind == QuerySyntaxKind::control_reach)
+      q.kind = QuerySyntaxKind::cooperative_reach;
+    else if (q.kind == QuerySyntaxKind::control_until)
+      q.kind = QuerySyntaxKind::cooperative_until;
+    else if (q.kind == QuerySyntaxKind::control_weak_until)
+      refuse(q, "E<> control: A[ p W q ]", cooperative_safety_refusal);
   }
   void until_query(QuerySyntax& q, bool control) {
     ExprPtr p = expression();

@@ -23,6 +23,12 @@ const char* query_kind_name(QueryKind kind) {
       return "control: A[ U ]";
     case QueryKind::control_weak_until:
       return "control: A[ W ]";
+    case QueryKind::cooperative_reach:
+      return "E<> control: A<>";
+    case QueryKind::cooperative_until:
+      return "E<> control: A[ U ]";
+    case QueryKind::control_buchi:
+      return "control: A[] A<>";
     case QueryKind::unsupported:
       return "unsupported";
   }
@@ -31,7 +37,12 @@ const char* query_kind_name(QueryKind kind) {
 
 bool is_control_query(QueryKind kind) {
   return kind == QueryKind::control_reach || kind == QueryKind::control_safety ||
-         kind == QueryKind::control_until || kind == QueryKind::control_weak_until;
+         kind == QueryKind::control_until || kind == QueryKind::control_weak_until ||
+         kind == QueryKind::control_buchi || is_cooperative_query(kind);
+}
+
+bool is_cooperative_query(QueryKind kind) {
+  return kind == QueryKind::cooperative_reach || kind == QueryKind::cooperative_until;
 }
 
 namespace {
@@ -55,6 +66,12 @@ QueryKind map_kind(QuerySyntaxKind k) {
       return QueryKind::control_until;
     case QuerySyntaxKind::control_weak_until:
       return QueryKind::control_weak_until;
+    case QuerySyntaxKind::cooperative_reach:
+      return QueryKind::cooperative_reach;
+    case QuerySyntaxKind::cooperative_until:
+      return QueryKind::cooperative_until;
+    case QuerySyntaxKind::control_buchi:
+      return QueryKind::control_buchi;
     case QuerySyntaxKind::unsupported:
       return QueryKind::unsupported;
   }
@@ -89,7 +106,7 @@ std::vector<CheckedQuery> check_queries(CheckedSystem& system, const std::vector
     cq.where = q.formula.origin;
     cq.kind = map_kind(s.kind);
     if (cq.kind == QueryKind::unsupported) {
-      cq.refusal = "query kind '" + s.refused_kind + "' is not supported";
+      cq.refusal = s.refusal.empty() ? "query kind '" + s.refused_kind + "' is not supported" : s.refusal;
       diagnostics.warning(s.where, cq.refusal);
       result.push_back(std::move(cq));
       continue;
@@ -99,7 +116,7 @@ std::vector<CheckedQuery> check_queries(CheckedSystem& system, const std::vector
     m.query = true;
     m.context = "query";
     try {
-      cq.p = c.compile_constraint(*s.p, scope, m, true);
+      if (s.p) cq.p = c.compile_constraint(*s.p, scope, m, true);
       if (s.q) cq.q = c.compile_constraint(*s.q, scope, m, true);
       cq.uses_deadlock = cq.p.has_deadlock || cq.q.has_deadlock;
       if (cq.uses_deadlock && cq.kind != QueryKind::E_reach && cq.kind != QueryKind::A_safety)

@@ -327,6 +327,9 @@ enum class QuerySyntaxKind {
   control_safety,
   control_until,
   control_weak_until,
+  cooperative_reach,  // E<> control: A<> q
+  cooperative_until,  // E<> control: A[ p U q ]
+  control_buchi,      // control: A[] A<> q (p null), control: A[] (p && A<> q)
   unsupported,
 };
 
@@ -335,6 +338,7 @@ struct QuerySyntax {
   ExprShared p;
   ExprShared q;
   std::string refused_kind;  // kind == unsupported: the name of the query kind ("simulate", "Pr", ...)
+  std::string refusal;       // kind == unsupported: the whole message, if more than "... is not supported"
   SourceLocation where;
 };
 
