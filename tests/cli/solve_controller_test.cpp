@@ -145,6 +145,33 @@ TEST(SynthController, ActingInsideAnOpenIntervalIsReVerifiedWithStrictInvariants
       << r.out;
 }
 
+namespace {
+
+// A platform of a template R with the locations and edges given and its own
+// clock x, and a lamp that R switches on through `sig`, with the globals both use.
+std::string with_lamp(const std::string& r_body) {
+  return std::string(R"XML(<?xml version="1.0" encoding="utf-8"?>
+<nta>
+<declaration>bool busy = false;
+bool ok = false;
+clock gc;
+chan sig;</declaration>
+<template><name>R</name><declaration>clock x;</declaration>
+)XML") + r_body +
+         R"XML(</template>
+<template><name>Lamp</name>
+<location id="off"><name>off</name></location>
+<location id="on"><name>on</name></location>
+<init ref="off"/>
+<transition><source ref="off"/><target ref="on"/><label kind="synchronisation">sig?</label><label kind="assignment">ok = true</label></transition>
+<transition controllable="false"><source ref="on"/><target ref="off"/><label kind="guard">gc &gt;= 1</label></transition>
+</template>
+<system>system R, Lamp;</system>
+</nta>)XML";
+}
+
+}  // namespace
+
 // A reachability strategy whose take piece has an open lower end: the move
 // taken early at the closed point before it (R's controllable self-loop
 // x = 0) leads to another such point, and the closed loop could repeat it
@@ -158,14 +185,9 @@ TEST(SynthController, EarlyMovesAtOpenStartsThatCycleAreBuiltAgainWithout) {
       "bool fluent Ready() {\ninitially:\n    () = true;\n}\n"
       "action move() {\nduration: [0, 2]\nprecondition:\n    !Busy\neffect:\n    Ready() = false;\n}\n"
       "procedure main() { move(); }\n");
-  const std::string platform = write_temp("open_start_cycle.xml", R"XML(<?xml version="1.0" encoding="utf-8"?>
-<nta>
-<declaration>bool busy = false;
-bool ok = false;
-clock gc;
-chan sig;</declaration>
-<template><name>R</name><declaration>clock x;</declaration>
-<location id="r0"><name>r0</name><label kind="invariant">x &lt;= 4</label></location>
+  const std::string platform = write_temp(
+      "open_start_cycle.xml",
+      with_lamp(R"XML(<location id="r0"><name>r0</name><label kind="invariant">x &lt;= 4</label></location>
 <location id="r1"><name>r1</name></location>
 <location id="r2"><name>r2</name><label kind="invariant">x &lt;= 3</label></location>
 <location id="r3"><name>r3</name></location>
@@ -179,16 +201,7 @@ chan sig;</declaration>
 <transition controllable="false"><source ref="r0"/><target ref="r0"/><label kind="guard">x &gt; 2</label></transition>
 <transition><source ref="r0"/><target ref="r2"/><label kind="guard">x &gt;= 3</label><label kind="synchronisation">sig!</label><label kind="assignment">busy = true</label></transition>
 <transition controllable="false"><source ref="r3"/><target ref="r2"/><label kind="guard">x == 3</label><label kind="assignment">busy = false, x = 0</label></transition>
-</template>
-<template><name>Lamp</name>
-<location id="off"><name>off</name></location>
-<location id="on"><name>on</name></location>
-<init ref="off"/>
-<transition><source ref="off"/><target ref="on"/><label kind="synchronisation">sig?</label><label kind="assignment">ok = true</label></transition>
-<transition controllable="false"><source ref="on"/><target ref="off"/><label kind="guard">gc &gt;= 1</label></transition>
-</template>
-<system>system R, Lamp;</system>
-</nta>)XML");
+)XML"));
   const std::string constraints =
       write_temp("open_start_cycle.mtl",
                  "c0: (((false & {R.r2}) -> F[2,3] !{R.r2}) & G (({R.r2} | false) -> ({R.r2} & true)))\n");
@@ -197,4 +210,80 @@ chan sig;</declaration>
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("Re-verification: passed"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("constraints (fresh observers): passed"), std::string::npos) << r.out;
+}
+
+// A take piece (2 < R.x < 3: start work) whose strict bound R.x == 3 has a
+// rule of its own (the controllable reset R.r0 -> R.r0 { x = 0 }, back to
+// the start of the wait). The closed loop let time run through the piece to
+// that rule, which the strategy never does, and could reset again and again
+// with the program still at its start: A<> failed and synth exited 3 ("fails
+// its re-verification"). The controller is built again with the strict
+// invariant R_x < 3, which forces the move the way the strategy takes it.
+TEST(SynthController, TakePiecesLetThroughToALaterRuleAreForcedBeforeTheirStrictBound) {
+  const std::string program = write_temp("take_deadline_cycle.golog",
+                                         "symbol domain Obj = { a }\n"
+                                         "bool fluent Done(Obj o) {\n"
+                                         "initially:\n"
+                                         "    (o) = false;\n"
+                                         "}\n"
+                                         "bool fluent Ready() {\n"
+                                         "initially:\n"
+                                         "    () = true;\n"
+                                         "}\n"
+                                         "bool fluent Busy() {\n"
+                                         "initially:\n"
+                                         "    () = false;\n"
+                                         "}\n"
+                                         "action work(Obj o) {\n"
+                                         "duration: [0, 1]\n"
+                                         "precondition:\n"
+                                         "    !Done(o)\n"
+                                         "start_effect:\n"
+                                         "    Busy() = true;\n"
+                                         "effect:\n"
+                                         "    Done(o) = true;\n"
+                                         "    Busy() = false;\n"
+                                         "}\n"
+                                         "action move() {\n"
+                                         "duration: [0, 1]\n"
+                                         "precondition:\n"
+                                         "    true\n"
+                                         "effect:\n"
+                                         "    Ready() = false;\n"
+                                         "}\n"
+                                         "instant action prep() {\n"
+                                         "precondition:\n"
+                                         "    !Ready\n"
+                                         "effect:\n"
+                                         "    Ready() = true;\n"
+                                         "}\n"
+                                         "procedure main() { pick (Obj x) { work(x); } }\n");
+  const std::string platform =
+      write_temp("take_deadline_cycle.xml", with_lamp(R"XML(<location id="r0"><name>r0</name></location>
+<location id="r1"><name>r1</name></location>
+<location id="r2"><name>r2</name></location>
+<init ref="r0"/>
+<transition controllable="false"><source ref="r2"/><target ref="r2"/><label kind="guard">x == 1</label><label kind="synchronisation">sig!</label><label kind="assignment">busy = false, x = 0</label></transition>
+<transition controllable="false"><source ref="r0"/><target ref="r2"/><label kind="assignment">busy = false, x = 0</label></transition>
+<transition controllable="false"><source ref="r2"/><target ref="r1"/><label kind="guard">x &gt; 1</label><label kind="assignment">busy = false, x = 0</label></transition>
+<transition><source ref="r2"/><target ref="r1"/><label kind="guard">x == 2</label><label kind="assignment">busy = true</label></transition>
+<transition controllable="false"><source ref="r1"/><target ref="r2"/><label kind="guard">x &lt;= 2</label><label kind="assignment">busy = false, x = 0</label></transition>
+<transition><source ref="r0"/><target ref="r0"/><label kind="assignment">x = 0</label></transition>
+)XML"));
+  const std::string constraints = write_temp("take_deadline_cycle.mtl", "c0: G ({R.x > 2} -> !{R.x > 3})\n");
+  const std::string inputs =
+      "--program '" + program + "' --platform '" + platform + "' --constraints '" + constraints + "'";
+  auto r = run_gotiga("synth " + inputs + " --recheck");
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("a controller exists"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Re-verification: passed"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("constraints (fresh observers): passed"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("R_x < 3"), std::string::npos) << r.out;
+  // A file cannot have the strict invariant: refused, nothing written.
+  const std::string out = temp("take_deadline_cycle_ctrl.xml");
+  std::remove(out.c_str());
+  auto w = run_gotiga("synth " + inputs + " --controller '" + out + "'");
+  EXPECT_EQ(w.exit_code, 2) << w.out << w.err;
+  EXPECT_NE(w.err.find("open time interval"), std::string::npos) << w.err;
+  EXPECT_TRUE(slurp(out).empty());
 }

@@ -629,7 +629,8 @@ void Builder::encode_delay_state(const Plan& plan) {
         // shows as a deadlock of Decide in the recheck.
         Federation outside(at);
         outside.subtract(plan.domain);
-        if ((reachability_ && waits) || outside.is_empty()) {
+        const bool deadline = !waits && options_.strict_take_deadlines && options_.strict_invariants;
+        if ((reachability_ && waits) || (outside.is_empty() && !deadline)) {
           out.switches.emplace_back(clock + " >= " + c, true);
           continue;
         }

@@ -44,6 +44,17 @@ VerifiedController verify_controller(ZoneGraph& graph, const GameResult& result,
     answer.rebuilds.push_back("rebuilt with strict invariants (" + r.reason + ")");
     r = rebuild_and_recheck(variant);
   }
+  // A failure left: the closed loop may still let time run through a take
+  // piece to a later rule (a run the strategy does not have, which can close
+  // a cycle). Force those moves before their strict bounds; the result
+  // follows the layered strategy exactly, and its recheck is the witness.
+  if (r.status == Status::failed) {
+    variant.strict_invariants = true;
+    variant.strict_take_deadlines = true;
+    answer.rebuilds.push_back("rebuilt with strict invariants at the deadlines of moves in open intervals (" +
+                              r.reason + ")");
+    r = rebuild_and_recheck(variant);
+  }
   answer.loop = std::move(built.loop);
   if (r.passed() && independent_check) {
     try {

@@ -44,6 +44,14 @@ struct ControllerOptions {
   // UPPAAL warns about strict invariants and UPPAAL-TIGA refuses them: it is
   // for re-verification, not for a file (ClosedLoop::strict_invariants).
   bool strict_invariants = false;
+  // Reachability, with strict_invariants: a take piece entered by a delay
+  // that ends at a strict upper bound x < c gets the invariant x < c even
+  // where the strategy has a rule at x == c. Without it the closed loop may
+  // let time run through the piece to that rule, which the strategy never
+  // does: a run it does not have, and one that can close a cycle (a move
+  // back to an earlier point, taken again and again). With it the closed
+  // loop follows the layered strategy exactly.
+  bool strict_take_deadlines = false;
   // Reachability: where a take piece has an open lower end, take its move at
   // the closed point before it when the move leads into the strategy's
   // domain (fewer refusals without strict invariants). This can close a

@@ -4,7 +4,8 @@
 // objective, and the encodings the re-check judges are tried in turn (the
 // moves taken early at open starts dropped where they close a zero-time
 // cycle; strict invariants where the strategy must act inside an open time
-// interval). A further, independent check of the closed loop may follow
+// interval, or where a take piece waited through to a later rule leaves a
+// failure). A further, independent check of the closed loop may follow
 // (synthesis: the constraints through fresh observers).
 
 #include <functional>
