@@ -69,8 +69,12 @@ bool redraw(const gotiga::testing::CommandResult& r) {
          (r.exit_code == 3 && (has(said, "resource limit") || has(r.out, "\"verdict\": \"undecided\"")));
 }
 
-// Checks one instance; returns "" or what went wrong. `won` is set to the verdict.
-std::string check_instance(const std::string& dir, const std::string& inputs, unsigned seed, bool& won) {
+// Checks one instance; returns "" or what went wrong. `won` is set to the
+// verdict; `backward_undecided` when the backward algorithm (no covering, so
+// far more states than the on-the-fly search) stopped at its state limit:
+// that witness then says nothing, and the others still run.
+std::string check_instance(const std::string& dir, const std::string& inputs, unsigned seed, bool& won,
+                           bool& backward_undecided) {
   auto synth = run_gotiga("synth " + inputs + state_limit + " --json --recheck -o '" + dir + "/game.xml'");
   if (redraw(synth)) return "skip";
   if (synth.exit_code == 3 && has(synth.out, "\"recheck\": {\"status\": \"limit\""))
@@ -90,7 +94,9 @@ std::string check_instance(const std::string& dir, const std::string& inputs, un
     return "the exported game solved from its XML: exit " + std::to_string(solved.exit_code) + "\n" +
            solved.err + solved.out;
   auto backward = run_gotiga("synth " + inputs + " --algorithm backward --max-states 500000");
-  if (backward.exit_code != verdict_code)
+  backward_undecided =
+      backward.exit_code == 3 && has(backward.err + backward.out, "resource limit: more than");
+  if (backward.exit_code != verdict_code && !backward_undecided)
     return "the backward algorithm: exit " + std::to_string(backward.exit_code) + "\n" + backward.err +
            backward.out;
 
@@ -113,13 +119,15 @@ TEST_P(PipelineDifferential, VerdictsAgreeWithIndependentWitnesses) {
   const std::string root = std::string(::testing::TempDir()) + "pipeline_" + std::to_string(::getpid()) +
                            "_" + std::to_string(GetParam());
   Tally tally;
-  std::size_t skipped = 0, undecided = 0;
+  std::size_t skipped = 0, undecided = 0, backward_limits = 0;
   for (std::size_t k = 0; k < instances; ++k) {
     const PipelineInstance instance = generator.next();
     const std::string dir = root + "/" + std::to_string(k);
     const std::string inputs = write_instance(dir, instance);
-    bool won = false;
-    const std::string problem = check_instance(dir, inputs, shard_seed + static_cast<unsigned>(k), won);
+    bool won = false, backward_undecided = false;
+    const std::string problem =
+        check_instance(dir, inputs, shard_seed + static_cast<unsigned>(k), won, backward_undecided);
+    backward_limits += backward_undecided ? 1 : 0;
     if (problem == "skip" && skipped < 4 * instances) {
       ++skipped;
       --k;
@@ -144,8 +152,8 @@ TEST_P(PipelineDifferential, VerdictsAgreeWithIndependentWitnesses) {
   }
   std::printf(
       "shard %d: %zu won, %zu lost, %zu redrawn (a program that cannot finish, or over the state limit), %zu "
-      "re-checks undecided\n",
-      GetParam(), tally.won, tally.lost, skipped, undecided);
+      "re-checks undecided, %zu backward runs over their state limit\n",
+      GetParam(), tally.won, tally.lost, skipped, undecided, backward_limits);
   // Both verdicts occur, so neither witness is idle.
   EXPECT_GE(tally.won, instances / 8) << "won " << tally.won << ", lost " << tally.lost;
   EXPECT_GE(tally.lost, instances / 8) << "won " << tally.won << ", lost " << tally.lost;
