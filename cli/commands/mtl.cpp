@@ -58,7 +58,7 @@ int run_mtl(const po::variables_map& vm) {
     file_inputs.platform = &platform;
   }
   const mtl2ta::ObserverSet set = synthesis::compile_observers_for(
-      constraints, platform_file.empty() ? nullptr : &platform, platform_file, diagnostics);
+      constraints, platform_file.empty() ? nullptr : &platform, platform_file, vocabulary, diagnostics);
   diagnostics.throw_if_errors();
   models::Network network = set.network();
   if (vm.count("output")) {

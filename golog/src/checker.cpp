@@ -8,6 +8,7 @@
 #include "gotiga/golog/parser.hpp"
 #include "gotiga/models/file_io.hpp"
 #include "gotiga/models/nesting.hpp"
+#include "gotiga/models/spelling.hpp"
 #include "gotiga/models/uppaal_names.hpp"
 
 namespace gotiga::golog {
@@ -234,6 +235,22 @@ class Checker {
       b.add_action(std::move(s));
     }
   }
+  // " (did you mean `x`?)" when `name` is a misspelt fluent or function, action, or procedure
+  // (the kinds asked for); candidates in declaration order, so that ties are stable.
+  [[nodiscard]] std::string did_you_mean(const std::string& name, bool fluents, bool actions,
+                                         bool procedures) {
+    std::vector<std::string_view> known;
+    if (fluents) {
+      for (const auto& f : theory().fluents()) known.push_back(f.name);
+      for (const auto& f : file_.functions) known.push_back(f.name.text);
+    }
+    if (actions)
+      for (const auto& a : theory().actions()) known.push_back(a.name);
+    if (procedures)
+      for (const auto& p : file_.procedures) known.push_back(p.name.text);
+    const auto close = models::closest_name(name, known);
+    return close ? " (did you mean `" + *close + "`?)" : "";
+  }
 
   const syntax::FunctionDecl* find_function(const std::string& n) const {
     auto it = functions_by_name_.find(n);
@@ -299,8 +316,9 @@ class Checker {
                                     "comparison such as `" +
                                     e.name.text + " == x`");
         else
-          diags_.error(e.where,
-                       "unknown name `" + e.name.text + "`: expected a fluent, a function or a formula");
+          diags_.error(e.where, "unknown name `" + e.name.text +
+                                    "`: expected a fluent, a function or a formula" +
+                                    did_you_mean(e.name.text, true, false, false));
         return;
       }
       case ExprKind::call: {
@@ -320,13 +338,15 @@ class Checker {
                                     e.name.text + "(..))` to ask whether it is running");
           return;
         }
-        diags_.error(e.where, "unknown fluent or function `" + e.name.text + "`");
+        diags_.error(e.where, "unknown fluent or function `" + e.name.text + "`" +
+                                  did_you_mean(e.name.text, true, false, false));
         return;
       }
       case ExprKind::perf: {
         auto a = theory().find_action(e.name.text);
         if (!a) {
-          diags_.error(e.name.where, "unknown action `" + e.name.text + "` in `Perf(...)`");
+          diags_.error(e.name.where, "unknown action `" + e.name.text + "` in `Perf(...)`" +
+                                         did_you_mean(e.name.text, false, true, false));
           return;
         }
         const ActionSchema& s = theory().actions()[*a];
@@ -514,8 +534,8 @@ class Checker {
         const char* word = s.kind == StmtKind::start ? "start" : "end";
         auto a = theory().find_action(s.callee.text);
         if (!a) {
-          diags_.error(s.callee.where,
-                       std::string("unknown action `") + s.callee.text + "` in `" + word + "(...)`");
+          diags_.error(s.callee.where, std::string("unknown action `") + s.callee.text + "` in `" + word +
+                                           "(...)`" + did_you_mean(s.callee.text, false, true, false));
           return;
         }
         const ActionSchema& schema = theory().actions()[*a];
@@ -547,7 +567,8 @@ class Checker {
                                            "only through action effects");
           return;
         }
-        diags_.error(s.callee.where, "unknown action or procedure `" + s.callee.text + "`");
+        diags_.error(s.callee.where, "unknown action or procedure `" + s.callee.text + "`" +
+                                         did_you_mean(s.callee.text, false, true, true));
         return;
       }
     }

@@ -3,6 +3,8 @@
 #include <map>
 #include <set>
 
+#include "gotiga/models/spelling.hpp"
+
 namespace gotiga::mtl2ta {
 
 namespace {
@@ -22,6 +24,27 @@ struct Grounder {
     ok = false;
     if (where.line > 0 && !reported.insert(where.to_string()).second) return;
     diags.error(where, std::move(message));
+  }
+
+  // " (did you mean 'x'?)" when `name` is a misspelling of one of `names`.
+  static std::string did_you_mean(const std::string& name, const std::vector<std::string>& names) {
+    const auto close = models::closest_name(name, std::vector<std::string_view>(names.begin(), names.end()));
+    return close ? " (did you mean '" + *close + "'?)" : "";
+  }
+
+  // The names of `signatures`.
+  static std::vector<std::string> names_of(const std::vector<Signature>& signatures) {
+    std::vector<std::string> names;
+    for (const auto& s : signatures) names.push_back(s.name);
+    return names;
+  }
+
+  // What occ(..) may name: instant actions, and s_a / e_a of durative ones.
+  std::vector<std::string> occurrence_names() const {
+    std::vector<std::string> names = names_of(vocabulary.instant_actions);
+    for (const char* prefix : {"s_", "e_"})
+      for (const auto& s : vocabulary.durative_actions) names.push_back(prefix + s.name);
+    return names;
   }
 
   // Resolves `t` (no arguments) to an object; checks it is in `domain`.
@@ -79,7 +102,8 @@ struct Grounder {
     if (perf) {
       sig = vocabulary.find_durative_action(act.name);
       if (!sig) {
-        error(act.where, "'" + act.name + "' is not a durative action of the program (Perf needs one)");
+        error(act.where, "'" + act.name + "' is not a durative action of the program (Perf needs one)" +
+                             did_you_mean(act.name, names_of(vocabulary.durative_actions)));
         return std::nullopt;
       }
     } else {
@@ -89,7 +113,8 @@ struct Grounder {
       if (!sig) {
         error(act.where, "'" + act.name +
                              "' is not an action of the program (occ names an instant action, or the start "
-                             "s_a / end e_a of a durative action a)");
+                             "s_a / end e_a of a durative action a)" +
+                             did_you_mean(act.name, occurrence_names()));
         return std::nullopt;
       }
     }
@@ -109,7 +134,8 @@ struct Grounder {
       return r;
     }
     if (!a.args.empty()) {
-      error(a.where, "'" + a.name + "' is not a fluent of the program");
+      error(a.where, "'" + a.name + "' is not a fluent of the program" +
+                         did_you_mean(a.name, names_of(vocabulary.fluents)));
       return std::nullopt;
     }
     if (b.count(a.name) || vocabulary.domain_of_object(a.name)) {

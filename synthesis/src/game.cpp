@@ -11,6 +11,7 @@
 #include "gotiga/models/declaration_edit.hpp"
 #include "gotiga/models/label_edit.hpp"
 #include "gotiga/models/language/parser.hpp"
+#include "gotiga/models/spelling.hpp"
 #include "gotiga/models/stopwatch.hpp"
 #include "gotiga/models/text.hpp"
 #include "gotiga/mtl2ta/grounding.hpp"
@@ -354,18 +355,27 @@ void add_platform(models::Network& plant, std::vector<TemplateOrigin>& origins,
   }
 }
 
-// Identifier atoms of the constraints that are not fluents must be platform globals.
+// Identifier atoms of the constraints that are not fluents must be platform
+// globals; a misspelt one is told the fluent or global it is closest to.
 void check_identifier_atoms(const std::vector<mtl2ta::Constraint>& constraints,
-                            const std::map<std::string, std::string>& globals, bool with_program,
+                            const std::map<std::string, std::string>& globals,
+                            const mtl2ta::Vocabulary& vocabulary, bool with_program,
                             models::Diagnostics& diagnostics) {
+  std::vector<std::string_view> known;
+  for (const auto& f : vocabulary.fluents) known.push_back(f.name);
+  for (const auto& [name, file] : globals)
+    if (!file.empty()) known.push_back(name);
   for (const auto& c : constraints)
     for (const auto& a : mtl2ta::atoms_of(*c.formula)) {
       if (a.kind != mtl2ta::AtomKind::identifier) continue;
       auto it = globals.find(a.name);
-      if (it == globals.end() || it->second.empty())
+      if (it == globals.end() || it->second.empty()) {
+        const auto close = models::closest_name(a.name, known);
         diagnostics.error(a.where, "'" + a.name + "' is neither " +
                                        std::string(with_program ? "a fluent of the program nor " : "") +
-                                       "a global variable of a platform");
+                                       "a global variable of a platform" +
+                                       (close ? " (did you mean '" + *close + "'?)" : ""));
+      }
     }
 }
 
@@ -504,7 +514,8 @@ Game build_game(const Inputs& inputs, models::Diagnostics& diagnostics) {
     // (after an error there, the identifier atoms are still checked).
     models::Diagnostics atom_locals;
     if (!local.has_errors()) mtl2ta::move_atom_locals(plant, game->constraints, atom_locals);
-    if (!local.has_errors()) check_identifier_atoms(game->constraints, globals, with_program, local);
+    if (!local.has_errors())
+      check_identifier_atoms(game->constraints, globals, vocabulary, with_program, local);
     local.merge(atom_locals);
     if (!local.has_errors()) {
       // Checked before the composition changes the network it points into.

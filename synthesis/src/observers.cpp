@@ -4,6 +4,7 @@
 
 #include "gotiga/models/declaration_edit.hpp"
 #include "gotiga/models/language/checked_system.hpp"
+#include "gotiga/models/spelling.hpp"
 #include "gotiga/mtl2ta/composition.hpp"
 #include "gotiga/mtl2ta/grounding.hpp"
 #include "gotiga/mtl2ta/local_atoms.hpp"
@@ -12,23 +13,30 @@ namespace gotiga::synthesis {
 
 namespace {
 
-// Identifier atoms must be fluents or globals of the platform.
-// With `set`, its location atoms {P.l} must be locations of the platform.
+// Identifier atoms must be fluents or globals of the platform (a misspelt one
+// is told the closest). With `set`, its location atoms {P.l} must be
+// locations of the platform.
 void check_against_platform(const std::vector<mtl2ta::Constraint>& constraints,
                             const mtl2ta::ObserverSet* set, const models::Network& platform,
-                            const std::string& platform_file, models::Diagnostics& diagnostics) {
+                            const std::string& platform_file, const mtl2ta::Vocabulary& vocabulary,
+                            models::Diagnostics& diagnostics) {
   models::language::TypeNames types;
   std::set<std::string> globals;
   for (const auto& d :
        models::declared_names(platform.declarations, models::language::DeclarationContext::global, types))
     globals.insert(d.name);
+  std::vector<std::string_view> known;
+  for (const auto& f : vocabulary.fluents) known.push_back(f.name);
+  known.insert(known.end(), globals.begin(), globals.end());
   for (const auto& c : constraints)
     for (const auto& a : mtl2ta::atoms_of(*c.formula)) {
       if (a.kind != mtl2ta::AtomKind::identifier) continue;
-      if (!globals.count(a.name))
+      if (!globals.count(a.name)) {
+        const auto close = models::closest_name(a.name, known);
         diagnostics.error(a.where, "'" + a.name +
                                        "' is neither a fluent of the program nor a global of the platform " +
-                                       platform_file);
+                                       platform_file + (close ? " (did you mean '" + *close + "'?)" : ""));
+      }
     }
   if (!set) return;
   models::Network copy = platform;  // location atoms {P.l} are resolved (and checked) by the composition
@@ -39,6 +47,7 @@ void check_against_platform(const std::vector<mtl2ta::Constraint>& constraints,
 
 mtl2ta::ObserverSet compile_observers_for(std::vector<mtl2ta::Constraint>& constraints,
                                           models::Network* platform, const std::string& platform_file,
+                                          const mtl2ta::Vocabulary& vocabulary,
                                           models::Diagnostics& diagnostics) {
   if (!platform) return mtl2ta::compile_observers(constraints, diagnostics);
   mtl2ta::ObserverSet set;
@@ -48,7 +57,7 @@ mtl2ta::ObserverSet compile_observers_for(std::vector<mtl2ta::Constraint>& const
   mtl2ta::move_atom_locals(*platform, constraints, local_atoms);
   if (local_atoms.has_errors()) {
     // The identifier atoms are still checked, so that every error is reported at once.
-    check_against_platform(constraints, nullptr, *platform, platform_file, diagnostics);
+    check_against_platform(constraints, nullptr, *platform, platform_file, vocabulary, diagnostics);
     diagnostics.merge(local_atoms);
     return set;
   }
@@ -60,7 +69,7 @@ mtl2ta::ObserverSet compile_observers_for(std::vector<mtl2ta::Constraint>& const
     if (checked.clocks[c].process < 0) observer_options.plant_clocks.insert(checked.clocks[c].name);
   set = mtl2ta::compile_observers(constraints, diagnostics, observer_options);
   if (!diagnostics.has_errors())
-    check_against_platform(constraints, &set, *platform, platform_file, diagnostics);
+    check_against_platform(constraints, &set, *platform, platform_file, vocabulary, diagnostics);
   return set;
 }
 

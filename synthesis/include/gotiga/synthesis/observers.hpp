@@ -14,13 +14,17 @@
 #include "gotiga/models/document.hpp"
 #include "gotiga/mtl2ta/formula.hpp"
 #include "gotiga/mtl2ta/observer.hpp"
+#include "gotiga/mtl2ta/vocabulary.hpp"
 
 namespace gotiga::synthesis {
 
 // `platform` may be null (no platform given); `platform_file` names it in
-// diagnostics. Errors go to `diagnostics`; the set is then incomplete.
+// diagnostics; `vocabulary` (the program's, possibly empty) names the fluents
+// a misspelt identifier atom may have meant. Errors go to `diagnostics`; the
+// set is then incomplete.
 mtl2ta::ObserverSet compile_observers_for(std::vector<mtl2ta::Constraint>& constraints,
                                           models::Network* platform, const std::string& platform_file,
+                                          const mtl2ta::Vocabulary& vocabulary,
                                           models::Diagnostics& diagnostics);
 
 }  // namespace gotiga::synthesis
