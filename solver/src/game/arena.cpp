@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "gotiga/models/diagnostics.hpp"
+#include "gotiga/models/stopwatch.hpp"
 
 namespace gotiga::solver::game {
 
@@ -48,6 +49,23 @@ std::uint32_t Arena::intern(DiscreteId discrete, DBM zone, bool& created) {
   sets_computed_.push_back(false);
   created = true;
   return id;
+}
+
+void Arena::expand_all(const ProgressCallback& progress, std::chrono::steady_clock::time_point start) {
+  for (std::uint32_t n = 0; n < nodes_.size(); ++n) {
+    expand(n);
+    if (progress && (n & 1023u) == 0)
+      progress({nodes_.size(), nodes_.size() - n, nodes_.size(), models::seconds_since(start)});
+  }
+}
+
+Federation Arena::timed_predecessor(std::uint32_t n, Federation good, const Federation& bad,
+                                    const Federation& goal) {
+  const GameNode& node = nodes_[n];
+  const Federation invariant(graph_.invariant(node.discrete));
+  good &= invariant;
+  Federation w = graph_.delay_allowed(node.discrete) ? zones::predecessor_safe_delay(good, bad) : good - bad;
+  return (w | goal) & Federation(node.zone) & invariant;
 }
 
 std::vector<std::uint32_t> Arena::expand(std::uint32_t n) {

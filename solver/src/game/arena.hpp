@@ -4,12 +4,15 @@
 // (goal, lost, forced regions). Shared by on_the_fly.cpp and backward.cpp;
 // the two differ only in the order in which they explore and update.
 
+#include <chrono>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
 
 #include "game/game_node.hpp"
+#include "gotiga/models/diagnostics.hpp"
 #include "gotiga/solver/game/game_solver.hpp"
 #include "semantics/subsumption_store.hpp"
 
@@ -21,6 +24,20 @@ struct StoredStatesExceeded {
   std::string message;
   std::size_t states = 0;
 };
+
+// Runs `search`, returning the limit it stopped at (StoredStatesExceeded or
+// the graph's ResourceLimit), as every search reports a limit (search.hpp).
+template <class Search>
+std::optional<SearchLimit> limit_reached_by(Search&& search) {
+  try {
+    search();
+  } catch (const StoredStatesExceeded& e) {
+    return SearchLimit{models::LimitKind::stored_states, e.message};
+  } catch (const models::ResourceLimit& e) {
+    return SearchLimit{e.kind(), e.what()};
+  }
+  return std::nullopt;
+}
 
 class Arena {
  public:
@@ -44,6 +61,17 @@ class Arena {
   std::uint32_t intern(DiscreteId discrete, zones::DBM zone, bool& created);
   // Computes the successors of n (once), creating nodes; returns the created ones.
   std::vector<std::uint32_t> expand(std::uint32_t n);
+  // Expands every node, the new ones included: the whole forward zone graph
+  // (the solvers that need all of it before their fixpoints). Throws as
+  // expand does at a limit; `progress` (may be empty) is called now and then.
+  void expand_all(const ProgressCallback& progress, std::chrono::steady_clock::time_point start);
+
+  // The timed step of every game predecessor on node n: the points of its
+  // zone (within the invariant) that reach `good` by waiting without
+  // touching `bad` first (just `good - bad` where time may not pass), or are
+  // in `goal`.
+  zones::Federation timed_predecessor(std::uint32_t n, zones::Federation good, const zones::Federation& bad,
+                                      const zones::Federation& goal);
 
   const Transition& transition(const GameNode& node, const GameNode::Edge& edge) {
     return graph_.transitions(node.discrete)[edge.transition];

@@ -29,9 +29,7 @@ Federation controllable_predecessor(Arena& arena, std::uint32_t n, const std::ve
       good |= graph.predecessor(t, win_target) & arena.forced_region(node.discrete, e.transition);
     }
   }
-  good &= Federation(graph.invariant(node.discrete));
-  Federation w = graph.delay_allowed(node.discrete) ? zones::predecessor_safe_delay(good, bad) : good - bad;
-  return (w | arena.goal(n)) & Federation(node.zone) & Federation(graph.invariant(node.discrete));
+  return arena.timed_predecessor(n, std::move(good), bad, arena.goal(n));
 }
 
 // The environment's predecessor for safety: lost ∪ PredEnv((X[n] ∪ ⋃u pre(X[m])) − q, ⋃c pre(Z[m] − X[m]) ∪
@@ -61,12 +59,7 @@ GameResult solve_backward(ZoneGraph& graph, const Objective& objective, const So
   const auto start = std::chrono::steady_clock::now();
   Arena arena(graph, objective, options, false);
   // 1. The whole forward zone graph.
-  for (std::uint32_t n = 0; n < arena.nodes().size(); ++n) {
-    arena.expand(n);
-    if (options.progress && (n & 1023u) == 0)
-      options.progress({arena.nodes().size(), arena.nodes().size() - n, arena.nodes().size(),
-                        models::seconds_since(start)});
-  }
+  arena.expand_all(options.progress, start);
   // 2. Iterate the predecessor operator from the empty set.
   const std::size_t count = arena.nodes().size();
   const bool reachability = objective.kind == ObjectiveKind::reachability;

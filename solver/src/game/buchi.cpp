@@ -127,9 +127,7 @@ class BuchiGame {
       if (!won.is_empty())
         good |= graph.predecessor(t, won) & arena_.forced_region(node.discrete, e.transition);
     }
-    good &= Federation(graph.invariant(node.discrete));
-    Federation w = graph.delay_allowed(node.discrete) ? zones::predecessor_safe_delay(good, bad) : good - bad;
-    return (w | goal) & Federation(node.zone) & Federation(graph.invariant(node.discrete));
+    return arena_.timed_predecessor(n, std::move(good), bad, goal);
   }
 
   Arena& arena_;
@@ -163,18 +161,7 @@ std::unique_ptr<SolvedBuchi> solve_buchi(const lang::CheckedSystem& system, cons
   objective.goal = &checked.q;
   objective.text = checked.formula;
   Arena arena(graph, objective, options.solver, false);
-  try {
-    for (std::uint32_t n = 0; n < arena.nodes().size(); ++n) {
-      arena.expand(n);
-      if (options.solver.progress && (n & 1023u) == 0)
-        options.solver.progress({arena.nodes().size(), arena.nodes().size() - n, arena.nodes().size(),
-                                 models::seconds_since(start)});
-    }
-  } catch (const StoredStatesExceeded& e) {  // undecided: returned, as every search's limit (search.hpp)
-    out->limit = SearchLimit{models::LimitKind::stored_states, e.message};
-  } catch (const models::ResourceLimit& e) {  // the graph's expansion limit
-    out->limit = SearchLimit{e.kind(), e.what()};
-  }
+  out->limit = limit_reached_by([&] { arena.expand_all(options.solver.progress, start); });
   if (out->limit) {
     out->states = arena.nodes().size();
     out->seconds = models::seconds_since(start);

@@ -30,10 +30,7 @@ Federation cooperative_predecessor(Arena& arena, std::uint32_t n, const std::vec
   Federation good = x[n] | arena.goal(n);
   for (const auto& e : node.edges)
     if (!x[e.target].is_empty()) good |= graph.predecessor(arena.transition(node, e), x[e.target]);
-  good &= Federation(graph.invariant(node.discrete));
-  Federation w = graph.delay_allowed(node.discrete) ? zones::predecessor_safe_delay(good, arena.lost(n))
-                                                    : good - arena.lost(n);
-  return (w | arena.goal(n)) & Federation(node.zone) & Federation(graph.invariant(node.discrete));
+  return arena.timed_predecessor(n, std::move(good), arena.lost(n), arena.goal(n));
 }
 
 void add_rule(CooperativeStrategyState& state, std::optional<std::uint32_t> transition, bool controllable,
@@ -61,18 +58,7 @@ SolvedCooperative solve_cooperative(const models::language::CheckedSystem& syste
   const auto dimension = graph.dimension();
 
   Arena arena(graph, out.objective, options.solver, false);
-  try {
-    for (std::uint32_t n = 0; n < arena.nodes().size(); ++n) {
-      arena.expand(n);
-      if (options.solver.progress && (n & 1023u) == 0)
-        options.solver.progress({arena.nodes().size(), arena.nodes().size() - n, arena.nodes().size(),
-                                 models::seconds_since(start)});
-    }
-  } catch (const StoredStatesExceeded& e) {  // undecided: returned, as every search's limit (search.hpp)
-    out.limit = SearchLimit{models::LimitKind::stored_states, e.message};
-  } catch (const models::ResourceLimit& e) {  // the graph's expansion limit
-    out.limit = SearchLimit{e.kind(), e.what()};
-  }
+  out.limit = limit_reached_by([&] { arena.expand_all(options.solver.progress, start); });
   if (out.limit) {
     out.states = arena.nodes().size();
     out.seconds = models::seconds_since(start);
