@@ -129,6 +129,26 @@ TEST(TypeCheck, MissingSystemLineAndUnknownTemplate) {
   EXPECT_TRUE(has_error_containing(d2, "'Q' is neither a template nor an instantiated process"));
 }
 
+// UPPAAL (libutap: $Duplicate_definition) refuses both; before, gotiga took
+// the global or the first template silently.
+TEST(TypeCheck, TemplateNamesMustNotReuseAGlobalOrAnotherTemplate) {
+  Diagnostics d1;
+  Network n1 = make_network("int P = 0;", {TemplateSpec{"P", "", "", {{"A", ""}}, {}}}, "system P;");
+  check_network(n1, d1);
+  EXPECT_TRUE(has_error_containing(d1, "template name 'P' is already declared in the global declarations"))
+      << errors_of(d1);
+  EXPECT_TRUE(has_error_containing(d1, "test.xml:1:1")) << errors_of(d1);
+  Diagnostics d2;
+  Network n2 = make_network(
+      "", {TemplateSpec{"P", "", "", {{"A", ""}}, {}}, TemplateSpec{"P", "", "", {{"B", ""}}, {}}}, "system P;");
+  check_network(n2, d2);
+  EXPECT_TRUE(has_error_containing(d2, "template 'P' is defined twice")) << errors_of(d2);
+  Diagnostics d3;
+  Network n3 = make_network("int Q = 0;", {TemplateSpec{"P", "", "", {{"A", ""}}, {}}}, "system P;");
+  check_network(n3, d3);
+  EXPECT_FALSE(d3.has_errors()) << errors_of(d3);
+}
+
 TEST(TypeCheck, SystemDeclarationsInvisibleInTemplates) {
   Diagnostics d;
   Network n = make_network("", {TemplateSpec{"P", "", "int z = hidden;", {{"A", ""}}, {}}},

@@ -185,6 +185,7 @@ class SystemBuilder {
     TemplateSyntax& ts = templates_[t];
     ts.type_names = c_.scopes().type_names;
     check_name(tm.name, tm.name.text, "template");
+    check_template_name_is_new(t);
     ts.parameters = parse_parameters(tm.parameters, ts.type_names, diag_);
     ts.declarations =
         parse_declarations(tm.declarations, DeclarationContext::template_local, ts.type_names, diag_);
@@ -203,6 +204,23 @@ class SystemBuilder {
       es.update = parses.update(e.assignment, ts.type_names);
       ts.edges.push_back(std::move(es));
     }
+  }
+
+  // UPPAAL keeps templates and globals in one name space (libutap:
+  // $Duplicate_definition), so a template may not reuse a global's or another
+  // template's name; otherwise lookups would silently pick one of them.
+  void check_template_name_is_new(std::size_t t) {
+    const Template& tm = net_.templates[t];
+    if (const Symbol* global = c_.scopes().global->find_local(tm.name.text)) {
+      std::string previous = global->where.to_string();
+      diag_.error(tm.name.origin, "template name '" + tm.name.text +
+                                      "' is already declared in the global declarations" +
+                                      (previous.empty() ? std::string() : " (at " + previous + ")"));
+    }
+    for (std::size_t s = 0; s < t; ++s)
+      if (net_.templates[s].name.text == tm.name.text)
+        diag_.error(tm.name.origin, "template '" + tm.name.text + "' is defined twice (template " +
+                                        std::to_string(s + 1) + " has the same name)");
   }
 
   std::int32_t template_index(const std::string& name) const {
