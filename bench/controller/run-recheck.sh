@@ -8,6 +8,8 @@
 # export done within seconds.
 #
 #   bench/controller/run-recheck.sh [gotiga-binary]
+#   BASELINE=other-gotiga-binary   also run each problem with that binary, just
+#                                  before this one (two rows per problem, by build)
 #   corpus=DIR   the TIGA demos (default ../shared/uppaal-corpus/tiga next to the repository)
 #   RAILROADS="1;2;4;8;1 1;2 2;2 4;4 4"   the generated railroad instances
 set -uo pipefail
@@ -20,9 +22,24 @@ trap 'rm -rf "$work"' EXIT
 # shellcheck source=problems.sh
 . "$here/problems.sh"
 
-echo "| problem | states | solve s | export s | re-check s | ratio | target |"
-echo "|---|---:|---:|---:|---:|---:|---|"
+baseline="${BASELINE:-}"
+if [ -n "$baseline" ]; then
+  [ -x "$baseline" ] || { echo "run-recheck.sh: no baseline binary at $baseline" >&2; exit 2; }
+  echo "| problem | build | states | solve s | export s | re-check s | ratio | target |"
+  echo "|---|---|---:|---:|---:|---:|---:|---|"
+else
+  echo "| problem | states | solve s | export s | re-check s | ratio | target |"
+  echo "|---|---:|---:|---:|---:|---:|---|"
+fi
 measure() {  # name solve|synth args...
+  if [ -n "$baseline" ]; then
+    gotiga="$baseline" build=baseline measure_one "$@"
+    build=this measure_one "$@"
+  else
+    build="" measure_one "$@"
+  fi
+}
+measure_one() {  # name solve|synth args...; $build: the build column (empty: none)
   local name=$1 command=$2 ctl=$work/controller.xml
   shift 2
   "$gotiga" "$command" "$@" --json >"$work/solve.json" 2>/dev/null
@@ -32,9 +49,11 @@ measure() {  # name solve|synth args...
   else
     "$gotiga" synth "$@" --json --controller "$ctl" >"$work/ctl.json" 2>/dev/null
   fi
-  python3 - "$name" "$work/solve.json" "$work/ctl.json" <<'EOF'
+  python3 - "$name" "$work/solve.json" "$work/ctl.json" "${build:-}" <<'EOF'
 import json, sys
-name, solved, controlled = sys.argv[1], sys.argv[2], sys.argv[3]
+name, solved, controlled, build = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4]
+if build:
+    name += f" | {build}"
 def load(path):
     try:
         with open(path) as f:
@@ -51,7 +70,9 @@ if not won:
     sys.exit()  # lost or undecided: no controller to export
 solve = s["seconds"]["solve"] if isinstance(s["seconds"], dict) else s["seconds"]
 r = c.get("recheck", {})
-if r.get("status") != "passed":
+# A file refused for strict invariants: its closed loop was still re-verified.
+strict = r.get("status") == "refused" and "strict_invariants" in r
+if r.get("status") != "passed" and not strict:
     reason = (r.get("reason") or r.get("status") or "no recheck").replace("|", "/")[:70]
     print(f"| {name} | {s['states']} | {solve:.3f} | | | | not exported: {reason} |")
     sys.exit()
@@ -59,7 +80,10 @@ export = r.get("export_seconds", 0.0)
 recheck = r["seconds"] + r.get("constraints", {}).get("seconds", 0.0)
 ratio = (export + recheck) / solve if solve > 0 else float("inf")
 met = ratio <= 10 and export < 5
-print(f"| {name} | {s['states']} | {solve:.3f} | {export:.3f} | {recheck:.3f} | {ratio:.1f} | {'met' if met else 'MISSED'} |")
+target = "met" if met else "MISSED"
+if strict:
+    target += " (re-checked with strict invariants; file refused)"
+print(f"| {name} | {s['states']} | {solve:.3f} | {export:.3f} | {recheck:.3f} | {ratio:.1f} | {target} |")
 EOF
 }
 each_problem measure

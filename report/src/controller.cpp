@@ -65,13 +65,28 @@ ControllerReport controller_report(const game::VerifiedController& verified, con
   const RecheckResult& r = verified.recheck;
   const RecheckResult& last = verified.last();
   const auto& independent = verified.independent;
+  // A closed loop that passed only with strict invariants is re-verified but
+  // cannot be written: the JSON still reports that re-verification.
+  const bool file_refused = last.passed() && !file.empty() && !verified.writable();
+  if (file_refused) answer.status = "refused";
   std::ostringstream text, json;
   json << "{\"status\": " << models::json_quoted(answer.status)
        << ", \"export_seconds\": " << verified.export_seconds << ", \"seconds\": " << r.seconds
        << ", \"controller_locations\": " << loop.controller_locations
        << ", \"controller_edges\": " << loop.controller_edges
        << ", \"plant_edge_copies\": " << loop.plant_edge_copies;
-  if (!last.reason.empty()) json << ", \"reason\": " << models::json_quoted(last.reason);
+  std::string file_refusal;
+  if (file_refused)
+    file_refusal =
+        "cannot write the controller as a UPPAAL automaton: the strategy must act inside an open "
+        "time interval, which only a strict invariant could force (" +
+        loop.strict_invariants.front() +
+        "); UPPAAL-TIGA refuses strict invariants and UPPAAL warns about them. The verdict "
+        "stands, and the closed loop with the strict invariants passed its re-verification";
+  if (file_refused)
+    json << ", \"reason\": " << models::json_quoted(file_refusal);
+  else if (!last.reason.empty())
+    json << ", \"reason\": " << models::json_quoted(last.reason);
   if (!last.trace.empty()) json << ", \"trace\": " << models::json_quoted(last.trace);
   json << ", \"checks\": ";
   checks_json(json, r);
@@ -101,14 +116,10 @@ ControllerReport controller_report(const game::VerifiedController& verified, con
            << where << ")";
       json << ", \"strict_invariants\": " << loop.strict_invariants.size();
     }
-    if (!file.empty() && !verified.writable()) {
-      answer.status = "refused";
-      answer.text =
-          "cannot write the controller as a UPPAAL automaton: the strategy must act inside an open "
-          "time interval, which only a strict invariant could force (" +
-          loop.strict_invariants.front() +
-          "); UPPAAL-TIGA refuses strict invariants and UPPAAL warns about them. The verdict "
-          "stands, and the closed loop with the strict invariants passed its re-verification";
+    if (file_refused) {
+      answer.text = file_refusal;
+      json << "}";
+      answer.json = json.str();
       return answer;
     }
     if (!file.empty()) {

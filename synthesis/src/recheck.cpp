@@ -1,6 +1,7 @@
 #include "gotiga/synthesis/recheck.hpp"
 
 #include "gotiga/models/label_edit.hpp"
+#include "gotiga/models/stopwatch.hpp"
 #include "gotiga/models/text.hpp"
 #include "gotiga/mtl2ta/composition.hpp"
 
@@ -97,9 +98,12 @@ game::ClosedLoop closed_loop_with_fresh_observers(const Game& g, const game::Clo
 }
 
 game::RecheckResult recheck_constraints(const Game& g, const game::ClosedLoop& loop, std::size_t max_states) {
+  const auto start = std::chrono::steady_clock::now();
   game::RecheckOptions options;
   options.max_states = max_states;
-  return game::recheck(closed_loop_with_fresh_observers(g, loop), options);
+  game::RecheckResult result = game::recheck(closed_loop_with_fresh_observers(g, loop), options);
+  result.seconds = models::seconds_since(start);  // compiling and composing the observers included
+  return result;
 }
 
 }  // namespace gotiga::synthesis

@@ -129,6 +129,30 @@ TEST(SynthController, ActingInsideAnOpenIntervalIsRefusedWithExitTwo) {
   EXPECT_TRUE(slurp(out).empty());
 }
 
+// Refused as a file, the closed loop with strict invariants was still
+// re-verified: --json reports that re-verification (its times, checks and
+// the fresh observers' check) under the status "refused", with the reason.
+TEST(SynthController, RefusedFileStillReportsItsReVerificationInJson) {
+  const std::string out = temp("deadline_json.xml");
+  std::remove(out.c_str());
+  auto r = run_gotiga("synth --program '" + source("examples/carrier-bot/program.golog") + "' --platform '" +
+                      source("examples/carrier-bot/arm.xml") + "' --platform '" +
+                      source("examples/carrier-bot-deadline/watchdog.xml") + "' --constraints '" +
+                      source("examples/carrier-bot-deadline/constraints.mtl") + "' --controller '" + out +
+                      "' --json");
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.out.find("\"recheck\": {\"status\": \"refused\", \"export_seconds\": "), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("\"reason\": \"cannot write the controller as a UPPAAL automaton"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("\"strict_invariants\": "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"constraints\": {\"method\": \"fresh observers\", \"status\": \"passed\""),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.out.find(out), std::string::npos) << r.out;  // not written, not named
+  EXPECT_TRUE(slurp(out).empty());
+}
+
 // The same strategy is re-verified all the same: the closed loop with the
 // strict invariants is exact and our checker handles them; only a file for
 // UPPAAL cannot have them. (--recheck exited 2 with "cannot export".)

@@ -115,7 +115,13 @@ TEST(VerifiedController, AnOpenIntervalPassesOnlyWithStrictInvariants) {
   EXPECT_NE(refused.text.find("(" + v.controller.loop.strict_invariants.front() + ")"), std::string::npos)
       << refused.text;
   EXPECT_EQ(refused.text.find("written to"), std::string::npos) << refused.text;
-  EXPECT_EQ(refused.json, "");
+  // The JSON still reports the re-verification of the strict-invariant closed
+  // loop, under the status "refused" with the reason, and names no file.
+  EXPECT_EQ(refused.json.rfind("{\"status\": \"refused\", \"export_seconds\": ", 0), 0u) << refused.json;
+  EXPECT_NE(refused.json.find("\"reason\": \"cannot write the controller"), std::string::npos)
+      << refused.json;
+  EXPECT_NE(refused.json.find("\"strict_invariants\": 1"), std::string::npos) << refused.json;
+  EXPECT_EQ(refused.json.find("out.xml"), std::string::npos) << refused.json;
 }
 
 TEST(VerifiedController, AnIndependentCheckDecidesTheStatus) {

@@ -23,6 +23,7 @@ struct Node {
   std::uint32_t next_live = no_node;  // the passed list's link (SubsumptionStore)
   bool covered = false;               // replaced in the passed list by a larger zone
   bool expanded = false;              // its successors were computed (it may be a parent)
+  std::uint32_t unstored = 0;         // not in the passed list: committed states in a row up to it
   DBM zone;                           // released once covered, unless a trace may need it
 };
 
@@ -33,6 +34,10 @@ struct PassedNodes {
 };
 
 constexpr std::uint32_t no_parent = no_node;
+
+// A committed chain longer than this stores one of its states, so that a
+// zero-time cycle of committed states ends in the passed list.
+constexpr std::uint32_t max_unstored_committed = 64;
 
 }  // namespace
 
@@ -60,7 +65,8 @@ ReachabilityResult find_reachable(ZoneGraph& graph, const GoalFunction& goal_in,
   SubsumptionStore<PassedNodes> passed(PassedNodes{&nodes}, true);
   std::deque<std::uint32_t> waiting;
   const std::size_t matrix_bytes = 4u * graph.dimension() * graph.dimension();
-  std::size_t kept_covered = 0;  // covered zones whose matrix a trace may still need
+  std::size_t kept_covered = 0;    // covered zones whose matrix a trace may still need
+  std::size_t unstored_zones = 0;  // matrices of states kept out of the passed list
 
   auto finish = [&](std::uint32_t index, Federation goal) {
     result.found = true;
@@ -73,6 +79,13 @@ ReachabilityResult find_reachable(ZoneGraph& graph, const GoalFunction& goal_in,
   // Inserts unless covered; returns the node index or no_parent.
   auto insert = [&](DiscreteId d, DBM zone, std::uint32_t parent, std::uint32_t transition) -> std::uint32_t {
     const auto index = static_cast<std::uint32_t>(nodes.size());
+    if (!options.store_committed && parent != no_parent &&
+        nodes[parent].unstored + 1 < max_unstored_committed && graph.committed(d)) {
+      nodes.push_back(
+          {d, parent, transition, no_node, false, false, nodes[parent].unstored + 1, std::move(zone)});
+      ++unstored_zones;
+      return index;
+    }
     if (passed.insert(d, zone, index) != passed.none) return no_parent;
     for (const std::uint32_t k : passed.covered()) {
       Node& old = nodes[k];
@@ -84,13 +97,13 @@ ReachabilityResult find_reachable(ZoneGraph& graph, const GoalFunction& goal_in,
         ++kept_covered;
       }
     }
-    nodes.push_back({d, parent, transition, no_node, false, false, std::move(zone)});
+    nodes.push_back({d, parent, transition, no_node, false, false, 0, std::move(zone)});
     return index;
   };
 
   // Every node stays (a trace walks the parents), its matrix only while live or kept.
   auto store_bytes = [&] {
-    return nodes.size() * sizeof(Node) + (passed.live() + kept_covered) * matrix_bytes +
+    return nodes.size() * sizeof(Node) + (passed.live() + kept_covered + unstored_zones) * matrix_bytes +
            passed.memory_bytes() + graph.memory_bytes();
   };
 
@@ -124,7 +137,12 @@ ReachabilityResult find_reachable(ZoneGraph& graph, const GoalFunction& goal_in,
     ++explored;
     monitor.tick(explored, waiting.size(), passed.live(), store_bytes());
     const DiscreteId d = nodes[index].discrete;
-    const DBM zone = nodes[index].zone;
+    // A stored zone stays for the passed list (a successor may cover and
+    // release it meanwhile, hence the copy); an unstored one is needed again
+    // only by a trace.
+    const bool drop_zone = nodes[index].unstored > 0 && !options.want_trace;
+    const DBM zone = drop_zone ? std::move(nodes[index].zone) : nodes[index].zone;
+    if (drop_zone) --unstored_zones;
     graph.successors(d, zone, successors);
     for (auto& s : successors) {
       const DiscreteId target_state = s.target;

@@ -351,7 +351,6 @@ RecheckResult recheck_checked(const ClosedLoop& loop, lang::CheckedSystem& syste
     if (loop.queries[k].method != RecheckQuery::Method::model_checker) continue;
     CheckOptions check_options;
     check_options.max_states = options.max_states;
-    check_options.want_trace = true;
     // A closed loop's discrete states are expanded with several zones each
     // (the controller's pieces, the observers' comparisons), and computing
     // their transitions means evaluating the guards of the controller's
@@ -360,9 +359,20 @@ RecheckResult recheck_checked(const ClosedLoop& loop, lang::CheckedSystem& syste
     check_options.cache_transitions = true;
     RecheckResult::Check check;
     check.query = loop.queries[k];
+    // Most states of a closed loop are zero-time bookkeeping (the observers'
+    // evaluation chains, Decide): 95% of those of the fresh observers' check
+    // on TACoS's robot with camera. They are checked but not stored, and
+    // their zones are dropped once expanded; a failure is searched again
+    // with every zone kept for its trace.
+    check_options.store_committed = false;
+    check_options.want_trace = false;
     CheckResult r;
     try {
       r = check_query(system, checked[compiled_index[k]], check_options);
+      if (r.verdict == Verdict::not_satisfied) {
+        check_options.want_trace = true;
+        r = check_query(system, checked[compiled_index[k]], check_options);
+      }
     } catch (const ModelError& e) {
       result.status = RecheckResult::Status::failed;
       result.reason = "'" + brief(check.query.formula) + "' could not be checked: " + e.what();

@@ -22,8 +22,11 @@ VerifiedController verify_controller(ZoneGraph& graph, const GameResult& result,
     return answer;
   }
   answer.export_seconds = models::seconds_since(export_start);
+  // A rebuild is export time too (the strict-invariant variants).
   auto rebuild_and_recheck = [&](const ControllerOptions& variant) {
+    const auto rebuild_start = std::chrono::steady_clock::now();
     built = build_checked_controller(graph, result, strategy, objective, variant);
+    answer.export_seconds += models::seconds_since(rebuild_start);
     return recheck_checked(built.loop, *built.system, options);
   };
   RecheckResult& r = answer.recheck;

@@ -39,6 +39,14 @@ struct CheckOptions {
   // A[], which expand each stored zone once and on large models need the
   // memory more.
   std::optional<bool> cache_transitions;
+  // E<>/A[]: keep the states with a process in a committed location in the
+  // passed list. Left in zero time by one of their own edges, a chain of
+  // them need not be stored for the search to end: false stores only the
+  // states where a chain ends and every 64th state of a longer one (which
+  // ends zero-time cycles). The goal is still evaluated on every state; a
+  // committed state reached twice is expanded twice, and without want_trace
+  // its zone is dropped once expanded.
+  bool store_committed = true;
 };
 
 enum class Verdict { satisfied, not_satisfied, limit_reached };
