@@ -64,15 +64,7 @@ int simulate(const po::variables_map& vm) {
     model = load_checked_model(path, vm.count("queries") ? vm["queries"].as<std::string>() : "");
     std::optional<int> number;
     if (vm.count("query")) number = vm["query"].as<int>();
-    for (const auto* q : select_queries(*model, number, path))
-      if (lang::is_control_query(q->kind)) {
-        query = q;
-        break;
-      }
-    if (!query)
-      throw models::InputError({}, number ? "query " + std::to_string(*number) + " of " + path +
-                                                " is not a control: query (only strategies can be simulated)"
-                                          : path + " has no control: query to simulate");
+    query = &select_control_query(*model, number, path);
     system = &model->system;
   }
   game::check_game_restrictions(*system);

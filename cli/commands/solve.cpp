@@ -6,88 +6,24 @@
 
 #include <spdlog/spdlog.h>
 
-#include <chrono>
-#include <ctime>
 #include <iostream>
 
 #include "gotiga/cli/command.hpp"
-#include "gotiga/cli/controller_report.hpp"
 #include "gotiga/cli/game_options.hpp"
 #include "gotiga/cli/limit_options.hpp"
-#include "gotiga/cli/logging.hpp"
 #include "gotiga/cli/model_input.hpp"
-#include "gotiga/cli/query_kinds.hpp"
 #include "gotiga/exporters/file_roles.hpp"
-#include "gotiga/exporters/uppaal_xml.hpp"
-#include "gotiga/models/stopwatch.hpp"
 #include "gotiga/models/text.hpp"
-#include "gotiga/report/query_answer.hpp"
-#include "gotiga/report/strategy.hpp"
+#include "gotiga/report/query_kinds.hpp"
+#include "gotiga/report/solve_answer.hpp"
 #include "gotiga/report/verification.hpp"
-#include "gotiga/solver/checker/model_checker.hpp"
-#include "gotiga/solver/game/controller.hpp"
-#include "gotiga/solver/game/solve_query.hpp"
-#include "gotiga/solver/game/strategy.hpp"
 
 namespace gotiga::cli {
 namespace {
 
 namespace lang = models::language;
-namespace game = solver::game;
 
 using Answer = report::QueryAnswer;
-
-Answer solve_control(const lang::CheckedSystem& system, const lang::CheckedQuery& query,
-                     game::QueryOptions options, const std::string& strategy_format,
-                     const ControllerRequest& controller) {
-  Answer answer;
-  answer.query = &query;
-  const auto start = std::chrono::steady_clock::now();
-  const game::SolvedQuery solved = [&] {
-    const SolveProgress progress(options, true);
-    return game::solve_query(system, query, options);
-  }();
-  const game::GameResult& result = solved.result;
-  answer.states = result.states;
-  if (result.limit) {
-    answer.status = "limit";
-    answer.message = with_limit_option(result.limit->message, result.limit->kind);
-    answer.seconds = models::seconds_since(start);
-    return answer;
-  }
-  solver::ZoneGraph& graph = *solved.graph;
-  answer.status = result.winning ? "satisfied" : "not_satisfied";
-  if (!strategy_format.empty() || controller.recheck) {
-    game::Strategy strategy = game::extract_strategy(graph, result);
-    if (strategy_format == "text") answer.strategy_text = report::strategy_text(graph, strategy);
-    if (strategy_format == "dot") answer.strategy_text = report::strategy_dot(graph, strategy);
-    if (!strategy_format.empty()) answer.strategy_json = report::strategy_json(graph, strategy);
-    if (controller.recheck) {
-      report::ControllerReport report =
-          report_controller(graph, result, strategy, solved.objective, controller, options.solver.max_states);
-      answer.controller_status = std::move(report.status);
-      answer.controller_message = std::move(report.text);
-      answer.controller_json = std::move(report.json);
-    }
-  }
-  answer.seconds = models::seconds_since(start);
-  return answer;
-}
-
-Answer check_plain(const lang::CheckedSystem& system, const lang::CheckedQuery& query, std::size_t max_states,
-                   std::size_t max_successors) {
-  Answer answer;
-  answer.query = &query;
-  solver::CheckOptions options;
-  options.max_states = max_states;
-  options.max_successors = max_successors;
-  solver::CheckResult result = solver::check_query(system, query, options);
-  answer.states = result.statistics.stored;
-  answer.seconds = result.statistics.seconds;
-  answer.status = report::verdict_status(result.verdict);
-  if (result.limit) answer.message = with_limit_option(result.limit->message, result.limit->kind);
-  return answer;
-}
 
 int run_solve(const po::variables_map& vm) {
   const auto model_path = vm["model"].as<std::string>();
@@ -95,21 +31,23 @@ int run_solve(const po::variables_map& vm) {
   const bool json = vm.count("json") > 0;
   std::string strategy_format = cli::strategy_format(vm);
   if (json && strategy_format == "text") strategy_format = "json";
-  const game::QueryOptions options = game_query_options(vm);
-  ControllerRequest controller;
-  if (vm.count("controller")) controller.file = vm["controller"].as<std::string>();
-  controller.recheck = vm.count("recheck") > 0 || !controller.file.empty();
-  controller.profile = exporters::parse_profile(vm["controller-profile"].as<std::string>());
+  report::AnswerRequest request;
+  request.options = game_query_options(vm);
+  request.strategy_format = strategy_format;
+  if (vm.count("controller")) request.controller_file = vm["controller"].as<std::string>();
+  request.recheck = vm.count("recheck") > 0 || !request.controller_file.empty();
+  request.controller_profile = exporters::parse_profile(vm["controller-profile"].as<std::string>());
   exporters::FileRoles files;
   add_model_input(files, "MODEL", model_path, "QUERIES", query_path);
-  if (!controller.file.empty()) files.xml_output("--controller", controller.file, controller.profile);
+  if (!request.controller_file.empty())
+    files.xml_output("--controller", request.controller_file, request.controller_profile);
   files.check();
 
   auto model = load_checked_model(model_path, query_path);
   std::optional<int> number;
   if (vm.count("query")) number = vm["query"].as<int>();
   auto selected = select_queries(*model, number, model_path);
-  if (!controller.file.empty()) {
+  if (!request.controller_file.empty()) {
     std::size_t control = 0;
     for (const auto* q : selected) control += lang::is_control_query(q->kind) ? 1 : 0;
     if (control != 1)
@@ -118,38 +56,21 @@ int run_solve(const po::variables_map& vm) {
                   std::to_string(control) + " selected)");
   }
 
-  bool restrictions_checked = false;
   std::vector<Answer> answers;
   for (const auto* q : selected) {
     spdlog::info("query {}: {}", q->index + 1, models::one_line(q->formula));
-    Answer answer;
-    answer.query = q;
-    const std::clock_t cpu_start = std::clock();
-    try {
-      if (lang::is_control_query(q->kind)) {
-        if (!restrictions_checked) {
-          game::check_game_restrictions(model->system);
-          restrictions_checked = true;
-        }
-        answer = has_own_solver(q->kind)
-                     ? answer_query_kind(model->system, *q, options, strategy_format, controller.recheck)
-                     : solve_control(model->system, *q, options, strategy_format, controller);
-      } else if (q->kind == lang::QueryKind::unsupported) {
-        answer.status = "refused";
-        answer.message = q->refusal;
-        answer.error_line = models::Diagnostic{models::Severity::error, q->where, q->refusal}.format();
-      } else {
-        answer = check_plain(model->system, *q, options.solver.max_states, options.max_successors);
-      }
-    } catch (const solver::ModelError& e) {
-      answer.status = "refused";
-      answer.message = model_error_text(e);
-      answer.error_line = model_error_diagnostic(e).format();
-    } catch (const models::ResourceLimit& e) {
-      answer.status = "limit";
-      answer.message = with_limit_option(e.what(), e.kind());
-    }
-    answer.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+    if (strategy_format == "dot" && report::has_own_solver(q->kind))
+      throw models::InputError(
+          q->where, std::string("--strategy dot is not available for ") +
+                        (q->kind == lang::QueryKind::control_buchi ? "Büchi queries"
+                                                                   : "cooperative queries (E<> control:)") +
+                        "; use text or json");
+    Answer answer = [&] {
+      const SolveProgress progress(request.options, true);
+      return report::answer_query(model->system, *q, request);
+    }();
+    if (answer.limit_kind) answer.message = with_limit_option(answer.message, *answer.limit_kind);
+    for (const auto& line : answer.controller_log) spdlog::debug("{}", line);
     if (!json) {
       // With --strategy dot stdout is the graph alone; the verdicts go to stderr.
       std::ostream& out = strategy_format == "dot" ? std::cerr : std::cout;

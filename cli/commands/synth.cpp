@@ -7,24 +7,18 @@
 // and its outcome into files, the report and the exit code.
 
 #include <spdlog/spdlog.h>
-#include <sys/resource.h>
 
 #include <chrono>
-#include <filesystem>
 #include <iostream>
 
 #include "gotiga/cli/command.hpp"
-#include "gotiga/cli/controller_report.hpp"
 #include "gotiga/cli/game_options.hpp"
 #include "gotiga/cli/limit_options.hpp"
-#include "gotiga/cli/logging.hpp"
 #include "gotiga/cli/model_input.hpp"
 #include "gotiga/cli/synthesis_input.hpp"
 #include "gotiga/exporters/file_roles.hpp"
-#include "gotiga/exporters/graphviz.hpp"
 #include "gotiga/exporters/uppaal_xml.hpp"
 #include "gotiga/models/stopwatch.hpp"
-#include "gotiga/models/text.hpp"
 #include "gotiga/report/synthesis.hpp"
 #include "gotiga/report/synthesis_strategy.hpp"
 #include "gotiga/synthesis/run.hpp"
@@ -35,12 +29,6 @@ namespace {
 namespace lang = models::language;
 namespace game = solver::game;
 using report::ReadableStrategy;
-
-long peak_memory_kib() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss;  // KiB on Linux
-}
 
 // Refuses, before anything is read, outputs that would overwrite an input or
 // each other.
@@ -56,11 +44,6 @@ void check_files(const po::variables_map& vm, const synthesis::Inputs& in, expor
                            {"program.dot", "program.png", "platform.dot", "platform.png", "observers.dot",
                             "observers.png", "strategy.dot", "strategy.png"});
   files.check();
-}
-
-void write_dot(const std::string& path, const std::string& text, bool png,
-               std::vector<std::string>& written) {
-  if (!exporters::write_dot_file(path, text, png, written)) spdlog::warn("dot could not draw {}", path);
 }
 
 int run_synth(const po::variables_map& vm) {
@@ -107,7 +90,9 @@ int run_synth(const po::variables_map& vm) {
   std::string strategy_output;
   report::ControllerReport controller_report;
   if (outcome.controller) {
-    controller_report = write_controller(*outcome.controller, controller_file, export_options.profile);
+    controller_report =
+        report::write_controller(*outcome.controller, controller_file, export_options.profile);
+    for (const auto& line : controller_report.log) spdlog::debug("{}", line);
     if (controller_report.status == "passed" && !controller_file.empty()) written.push_back(controller_file);
   }
   if (outcome.strategy) {
@@ -117,15 +102,10 @@ int run_synth(const po::variables_map& vm) {
     omitted = shown.omitted;
   }
   if (outcome.strategy && want_dot) {
-    const std::filesystem::path dir = vm["dot"].as<std::string>();
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec)
-      throw models::InputError({}, "cannot create the --dot directory " + dir.string() + ": " + ec.message());
-    const bool png = exporters::graphviz_installed();
-    if (!png) spdlog::info("Graphviz (dot) is not installed: writing .dot files only");
-    for (const auto& [name, text] : report::synthesis_dot_files(*outcome.solved.graph, g, *outcome.strategy))
-      write_dot((dir / name).string(), text, png, written);
+    models::Diagnostics dot_diagnostics;
+    report::write_synthesis_dot_files(vm["dot"].as<std::string>(), *outcome.solved.graph, g,
+                                      *outcome.strategy, written, dot_diagnostics);
+    print_diagnostics(dot_diagnostics);
   }
   const bool k_given = vm.count("obligations") > 0;
   // What to tell the user about K when a lost verdict may be due to it.
@@ -161,7 +141,7 @@ int run_synth(const po::variables_map& vm) {
                               limit,
                               result.states,
                               {g.times().unfold, g.times().compose, outcome.solved.seconds, total_seconds},
-                              peak_memory_kib(),
+                              models::peak_memory_kib(),
                               written,
                               controller_report,
                               outcome.strategy ? strategy_format : "",

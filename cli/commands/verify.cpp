@@ -9,12 +9,13 @@
 
 #include <spdlog/spdlog.h>
 
-#include <ctime>
 #include <iostream>
 #include <string>
 
+#include "gotiga/cli/choice_option.hpp"
 #include "gotiga/cli/command.hpp"
 #include "gotiga/cli/diagnostic_output.hpp"
+#include "gotiga/cli/game_options.hpp"
 #include "gotiga/cli/limit_options.hpp"
 #include "gotiga/cli/logging.hpp"
 #include "gotiga/cli/model_input.hpp"
@@ -35,26 +36,12 @@ int run_verify(const po::variables_map& vm) {
   const bool with_trace = vm.count("trace") > 0;
 
   solver::CheckOptions options;
-  const std::string order = vm["order"].as<std::string>();
-  if (order == "bfs") {
-    options.order = solver::SearchOrder::breadth_first;
-  } else if (order == "dfs") {
-    options.order = solver::SearchOrder::depth_first;
-  } else {
-    throw models::InputError({}, "--order must be bfs or dfs, not '" + order + "'");
-  }
-  if (vm.count("extrapolation")) {
-    const std::string e = vm["extrapolation"].as<std::string>();
-    if (e == "none") {
-      options.extrapolation = solver::Extrapolation::none;
-    } else if (e == "max") {
-      options.extrapolation = solver::Extrapolation::max_bounds;
-    } else if (e == "lu") {
-      options.extrapolation = solver::Extrapolation::lu_bounds;
-    } else {
-      throw models::InputError({}, "--extrapolation must be none, max or lu, not '" + e + "'");
-    }
-  }
+  options.order = search_order(vm);
+  if (vm.count("extrapolation"))
+    options.extrapolation = choice<solver::Extrapolation>(vm, "extrapolation",
+                                                          {{"none", solver::Extrapolation::none},
+                                                           {"max", solver::Extrapolation::max_bounds},
+                                                           {"lu", solver::Extrapolation::lu_bounds}});
   options.local_bounds = vm.count("global-bounds") == 0;
   options.max_states = vm["max-states"].as<std::size_t>();
   options.max_memory_mb = vm["max-memory"].as<std::size_t>();
@@ -71,7 +58,7 @@ int run_verify(const po::variables_map& vm) {
   if (vm.count("query")) number = vm["query"].as<int>();
   const std::vector<const lang::CheckedQuery*> selected = select_queries(*checked, number, model);
 
-  bool any_false = false, any_limit = false, any_refused = false, any_checked = false;
+  bool any_checked = false;
   std::vector<report::QueryOutcome> outcomes;
   for (const auto* q : selected) {
     report::QueryOutcome o;
@@ -83,32 +70,22 @@ int run_verify(const po::variables_map& vm) {
                   (query_path.empty() ? "" : " " + query_path) + " --query " + std::to_string(q->index + 1) +
                   "`";
       print_diagnostics({models::Diagnostic{models::Severity::warning, q->where, o.message}});
-      if (!json) std::cout << report::outcome_text(o, with_trace);
-      outcomes.push_back(std::move(o));
-      continue;
-    }
-    any_checked = true;
-    spdlog::info("verifying query {}: {}", q->index + 1, models::one_line(q->formula));
-    try {
-      const std::clock_t cpu_start = std::clock();
-      o.result = solver::check_query(checked->system, *q, options);
-      o.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+    } else {
+      any_checked = true;
+      spdlog::info("verifying query {}: {}", q->index + 1, models::one_line(q->formula));
+      o = report::verify_query(checked->system, *q, options);
       if (options.progress) std::cerr << report::progress_line_clear() << std::flush;
-      o.status = report::verdict_status(o.result.verdict);
-      any_false |= o.result.verdict == solver::Verdict::not_satisfied;
-      if (o.result.limit) {
-        o.message = with_limit_option(o.result.limit->message, o.result.limit->kind);
-        any_limit = true;
-      }
-    } catch (const solver::ModelError& e) {
-      if (options.progress) std::cerr << report::progress_line_clear() << std::flush;
-      o.status = "refused";
-      o.message = model_error_text(e);
-      any_refused = true;
-      print_diagnostics({model_error_diagnostic(e)});
+      if (o.result.limit) o.message = with_limit_option(o.message, o.result.limit->kind);
+      if (o.error) print_diagnostics({*o.error});
     }
     if (!json) std::cout << report::outcome_text(o, with_trace);
     outcomes.push_back(std::move(o));
+  }
+  bool any_false = false, any_limit = false, any_refused = false;
+  for (const auto& o : outcomes) {
+    any_false |= o.status == "not_satisfied";
+    any_limit |= o.status == "limit";
+    any_refused |= o.status == "refused";
   }
   // Only control queries selected: nothing was checked, and exit 0 would read as "all hold".
   const bool nothing_checked = !any_checked && !outcomes.empty();

@@ -1,10 +1,9 @@
 #include "gotiga/cli/game_options.hpp"
 
-#include <chrono>
 #include <iostream>
 
+#include "gotiga/cli/choice_option.hpp"
 #include "gotiga/cli/logging.hpp"
-#include "gotiga/models/stopwatch.hpp"
 
 namespace gotiga::cli {
 
@@ -12,45 +11,28 @@ namespace game = solver::game;
 
 solver::game::QueryOptions game_query_options(const po::variables_map& vm) {
   game::QueryOptions options;
-  if (vm.count("algorithm")) {
-    const auto algorithm = vm["algorithm"].as<std::string>();
-    if (algorithm == "otf")
-      options.solver.algorithm = game::Algorithm::on_the_fly;
-    else if (algorithm == "backward")
-      options.solver.algorithm = game::Algorithm::backward;
-    else
-      throw models::InputError({}, "--algorithm must be otf or backward, not '" + algorithm + "'");
-  }
-  if (vm.count("order")) {
-    const auto order = vm["order"].as<std::string>();
-    if (order == "bfs")
-      options.solver.forward_order = solver::SearchOrder::breadth_first;
-    else if (order == "dfs")
-      options.solver.forward_order = solver::SearchOrder::depth_first;
-    else
-      throw models::InputError({}, "--order must be bfs or dfs, not '" + order + "'");
-  }
-  if (vm.count("priority")) {
-    const auto priority = vm["priority"].as<std::string>();
-    if (priority == "auto")
-      options.priority = game::Priority::automatic;
-    else if (priority == "backward")
-      options.priority = game::Priority::backward;
-    else if (priority == "forward")
-      options.priority = game::Priority::forward;
-    else
-      throw models::InputError({}, "--priority must be auto, backward or forward, not '" + priority + "'");
-  }
+  if (vm.count("algorithm"))
+    options.solver.algorithm = choice<game::Algorithm>(
+        vm, "algorithm", {{"otf", game::Algorithm::on_the_fly}, {"backward", game::Algorithm::backward}});
+  if (vm.count("order")) options.solver.forward_order = search_order(vm);
+  if (vm.count("priority"))
+    options.priority = choice<game::Priority>(vm, "priority",
+                                              {{"auto", game::Priority::automatic},
+                                               {"backward", game::Priority::backward},
+                                               {"forward", game::Priority::forward}});
   if (vm.count("max-states")) options.solver.max_states = vm["max-states"].as<std::size_t>();
   if (vm.count("max-successors")) options.max_successors = vm["max-successors"].as<std::size_t>();
   return options;
 }
 
+solver::SearchOrder search_order(const po::variables_map& vm) {
+  return choice<solver::SearchOrder>(
+      vm, "order", {{"bfs", solver::SearchOrder::breadth_first}, {"dfs", solver::SearchOrder::depth_first}});
+}
+
 std::string strategy_format(const po::variables_map& vm) {
-  const std::string format = vm.count("strategy") ? vm["strategy"].as<std::string>() : "";
-  if (!format.empty() && format != "text" && format != "json" && format != "dot")
-    throw models::InputError({}, "--strategy must be text, json or dot, not '" + format + "'");
-  return format;
+  if (!vm.count("strategy") || vm["strategy"].as<std::string>().empty()) return "";
+  return choice<std::string>(vm, "strategy", {{"text", "text"}, {"json", "json"}, {"dot", "dot"}});
 }
 
 SolveProgress::SolveProgress(game::QueryOptions& options, bool enabled) {

@@ -553,11 +553,11 @@ class Parser {
     DepthGuard guard(*this);
     ExprPtr lhs = disjunction();
     if (is_punct("->") || is_punct("==") || is_punct("!=")) {
-      std::string op = next().text;
+      const ExprKind kind = is_punct("->")   ? ExprKind::implication
+                            : is_punct("==") ? ExprKind::equivalence
+                                             : ExprKind::antivalence;
+      next();
       ExprPtr rhs = formula();
-      ExprKind kind = op == "->"   ? ExprKind::implication
-                      : op == "==" ? ExprKind::equivalence
-                                   : ExprKind::antivalence;
       return binary(kind, std::move(lhs), std::move(rhs));
     }
     reject_comparison();

@@ -36,4 +36,13 @@ std::vector<const lang::CheckedQuery*> select_queries(const CheckedModel& model,
   return selected;
 }
 
+const lang::CheckedQuery& select_control_query(const CheckedModel& model, std::optional<int> number,
+                                               const std::string& model_path) {
+  for (const auto* q : select_queries(model, number, model_path))
+    if (lang::is_control_query(q->kind)) return *q;
+  throw models::InputError({}, number ? "query " + std::to_string(*number) + " of " + model_path +
+                                            " is not a control: query (only strategies can be simulated)"
+                                      : model_path + " has no control: query to simulate");
+}
+
 }  // namespace gotiga::importers

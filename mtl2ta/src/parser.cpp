@@ -7,9 +7,7 @@
 #include <set>
 
 #include "gotiga/models/file_io.hpp"
-
 #include "gotiga/models/limits.hpp"
-
 #include "gotiga/models/nesting.hpp"
 
 namespace gotiga::mtl2ta {
@@ -469,14 +467,17 @@ class Parser {
         ++pos_;
       }
     } else if (is_punct("<=") || is_punct("<") || is_punct(">=") || is_punct(">") || is_punct("=")) {
-      std::string op = peek().text;
+      // [<=c] is [0,c], [<c] is [0,c), [>=c] is [c,inf), [>c] is (c,inf), [=c] is [c,c].
+      const bool exactly = is_punct("="), at_most = is_punct("<=") || is_punct("<");
+      const bool strict = is_punct("<") || is_punct(">");
       ++pos_;
       std::int64_t c = bound("a time bound");
-      if (op == "<=") iv = {0, false, c, false};
-      if (op == "<") iv = {0, false, c, true};
-      if (op == ">=") iv = {c, false, std::nullopt, true};
-      if (op == ">") iv = {c, true, std::nullopt, true};
-      if (op == "=") iv = {c, false, c, false};
+      if (exactly)
+        iv = {c, false, c, false};
+      else if (at_most)
+        iv = {0, false, c, strict};
+      else
+        iv = {c, strict, std::nullopt, true};
     } else {
       return iv;
     }

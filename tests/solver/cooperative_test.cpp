@@ -140,10 +140,12 @@ std::string location_name(int l) {
 
 // Brute force: which grid points (location, 2x) can reach the goal location
 // while staying out of `avoid` (-1: none), moving by half-unit delays and edges.
+enum class Comparison { less, at_most, equal, at_least, greater };
+
 struct GridGame {
   struct GridEdge {
     int source, target;
-    std::vector<std::pair<std::string, int>> guard;  // (op, constant) on x
+    std::vector<std::pair<Comparison, int>> guard;  // x (comparison) constant
     bool reset;
   };
   int locations = 0;
@@ -151,12 +153,20 @@ struct GridGame {
   std::vector<GridEdge> edges;
   int max_constant = 0;
 
-  static bool compare(const std::string& op, int twice_x, int c) {
+  static bool compare(Comparison op, int twice_x, int c) {
     const int v = twice_x, w = 2 * c;
-    if (op == "<") return v < w;
-    if (op == "<=") return v <= w;
-    if (op == "==") return v == w;
-    if (op == ">=") return v >= w;
+    switch (op) {
+      case Comparison::less:
+        return v < w;
+      case Comparison::at_most:
+        return v <= w;
+      case Comparison::equal:
+        return v == w;
+      case Comparison::at_least:
+        return v >= w;
+      case Comparison::greater:
+        break;
+    }
     return v > w;
   }
   int cap() const { return 2 * max_constant + 1; }  // "x > max_constant"
@@ -205,7 +215,7 @@ struct GridGame {
 }  // namespace
 
 TEST(CooperativeQuery, AgreesWithBruteForceOnRandomOneClockGames) {
-  static const char* ops[] = {"<", "<=", "==", ">=", ">"};
+  static const char* spellings[] = {"<", "<=", "==", ">=", ">"};  // in the order of Comparison
   std::mt19937 rng(18);
   int possible_games = 0, impossible_games = 0;
   for (int round = 0; round < 150; ++round) {
@@ -226,12 +236,12 @@ TEST(CooperativeQuery, AgreesWithBruteForceOnRandomOneClockGames) {
                            rng() % 3 == 0};
       std::string guard;
       for (int g = static_cast<int>(rng() % 3); g > 0; --g) {
-        const std::string op = ops[rng() % 5];
+        const auto op = static_cast<Comparison>(rng() % 5);
         const int c = static_cast<int>(rng() % 4);
         grid.max_constant = std::max(grid.max_constant, c);
         e.guard.push_back({op, c});
         if (!guard.empty()) guard += " && ";
-        guard += "x" + op + std::to_string(c);
+        guard += "x" + std::string(spellings[static_cast<int>(op)]) + std::to_string(c);
       }
       grid.edges.push_back(e);
       t.edges.push_back({location_name(e.source), location_name(e.target), guard, "", e.reset ? "x=0" : "",

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <functional>
 #include <stdexcept>
+#include <string_view>
 
 #include "gotiga/models/nesting.hpp"
 
@@ -12,12 +13,51 @@ namespace {
 
 // ------------------------------------------------------------ expressions (the subset observers use)
 
+// The operators observers use; `and`/`or`/`not` are spellings of &&, || and !.
+enum class ExprOp {
+  none,
+  logical_or,
+  logical_and,
+  imply,
+  equal,
+  not_equal,
+  less,
+  at_most,
+  greater,
+  at_least,
+  plus,
+  minus,
+  times,
+  divide,
+  modulo,
+  logical_not,
+  negate
+};
+
+struct Spelling {
+  const char* text;
+  ExprOp op;
+  int precedence;
+};
+
+// Binary operators in the order they are tried (a longer spelling before its prefix).
+constexpr Spelling binary_operators[] = {
+    {"||", ExprOp::logical_or, 1}, {"&&", ExprOp::logical_and, 2}, {"==", ExprOp::equal, 3},
+    {"!=", ExprOp::not_equal, 3},  {"<=", ExprOp::at_most, 4},     {">=", ExprOp::at_least, 4},
+    {"<", ExprOp::less, 4},        {">", ExprOp::greater, 4},      {"+", ExprOp::plus, 5},
+    {"-", ExprOp::minus, 5},       {"*", ExprOp::times, 6},        {"/", ExprOp::divide, 6},
+    {"%", ExprOp::modulo, 6},      {"or", ExprOp::logical_or, 1},  {"and", ExprOp::logical_and, 2},
+    {"imply", ExprOp::imply, 1}};
+constexpr Spelling unary_operators[] = {
+    {"!", ExprOp::logical_not, 0}, {"not", ExprOp::logical_not, 0}, {"-", ExprOp::negate, 0}};
+
 struct Expr;
 using ExprPtr = std::shared_ptr<const Expr>;
 struct Expr {
   enum Kind { number, name, unary, binary } kind = number;
   std::int64_t value = 0;
-  std::string op;                 // unary/binary operator
+  ExprOp op = ExprOp::none;       // unary/binary operator
+  const char* spelling = "";      // unary/binary: as written
   std::string base;               // name: identifier
   std::vector<std::string> path;  // name: ".field" parts and "[]" markers
   std::vector<ExprPtr> args;      // unary/binary operands; name: index expressions
@@ -52,36 +92,26 @@ class ExprParser {
     p_ += t.size();
     return true;
   }
-  static int precedence(const std::string& op) {
-    if (op == "||" || op == "or" || op == "imply") return 1;
-    if (op == "&&" || op == "and") return 2;
-    if (op == "==" || op == "!=") return 3;
-    if (op == "<" || op == "<=" || op == ">" || op == ">=") return 4;
-    if (op == "+" || op == "-") return 5;
-    if (op == "*" || op == "/" || op == "%") return 6;
-    return -1;
-  }
   ExprPtr parse_binary(int min_prec) {
     ExprPtr lhs = parse_unary();
     while (true) {
       skip();
-      std::string op;
-      for (const char* c :
-           {"||", "&&", "==", "!=", "<=", ">=", "<", ">", "+", "-", "*", "/", "%", "or", "and", "imply"})
-        if (eat(c)) {
-          op = c;
+      const Spelling* found = nullptr;
+      for (const Spelling& candidate : binary_operators)
+        if (eat(candidate.text)) {
+          found = &candidate;
           break;
         }
-      if (op.empty()) return lhs;
-      int prec = precedence(op);
-      if (prec < min_prec) {
-        p_ -= op.size();
+      if (!found) return lhs;
+      if (found->precedence < min_prec) {
+        p_ -= std::string_view(found->text).size();
         return lhs;
       }
-      ExprPtr rhs = parse_binary(prec + 1);
+      ExprPtr rhs = parse_binary(found->precedence + 1);
       auto e = std::make_shared<Expr>();
       e->kind = Expr::binary;
-      e->op = op;
+      e->op = found->op;
+      e->spelling = found->text;
       e->args = {lhs, rhs};
       lhs = e;
     }
@@ -96,11 +126,12 @@ class ExprParser {
       ~Leave() { --depth; }
     } leave{depth_};
     skip();
-    for (const char* op : {"!", "not", "-"})
-      if (eat(op)) {
+    for (const Spelling& unary : unary_operators)
+      if (eat(unary.text)) {
         auto e = std::make_shared<Expr>();
         e->kind = Expr::unary;
-        e->op = op == std::string("not") ? "!" : op;
+        e->op = unary.op;
+        e->spelling = unary.text;
         e->args = {parse_unary()};
         return e;
       }
@@ -129,7 +160,9 @@ class ExprParser {
     e->base = id;
     while (true) {
       if (eat(".")) {
-        e->path.push_back("." + ident());
+        std::string field = ".";
+        field += ident();
+        e->path.push_back(std::move(field));
       } else if (eat("[")) {
         e->path.push_back("[]");
         e->args.push_back(parse_binary(0));
@@ -259,11 +292,8 @@ struct ObserverRunner::State {
   // quantifier or a long conjunction): evaluated along its spine, left to
   // right with short circuit, instead of one recursion per operand.
   Time junction(const Expr& e) {
-    const bool conjunction = e.op == "&&" || e.op == "and";
-    auto same = [&](const Expr& x) {
-      return x.kind == Expr::binary &&
-             (conjunction ? x.op == "&&" || x.op == "and" : x.op == "||" || x.op == "or");
-    };
+    const bool conjunction = e.op == ExprOp::logical_and;
+    auto same = [&](const Expr& x) { return x.kind == Expr::binary && x.op == e.op; };
     std::vector<const Expr*> operands;  // right operands, last first
     const Expr* left = &e;
     for (; same(*left); left = left->args[0].get()) operands.push_back(left->args[1].get());
@@ -293,32 +323,44 @@ struct ObserverRunner::State {
       }
       case Expr::unary: {
         Time a = eval(*e.args[0]);
-        if (e.op == "!") return Time(a == Time(0) ? 1 : 0);
+        if (e.op == ExprOp::logical_not) return Time(a == Time(0) ? 1 : 0);
         return Time(0) - a;
       }
       case Expr::binary: {
-        const std::string& op = e.op;
-        if (op == "&&" || op == "and" || op == "||" || op == "or") return junction(e);
-        if (op == "imply") return Time(eval(*e.args[0]) == Time(0) || eval(*e.args[1]) != Time(0));
+        const ExprOp op = e.op;
+        if (op == ExprOp::logical_and || op == ExprOp::logical_or) return junction(e);
+        if (op == ExprOp::imply) return Time(eval(*e.args[0]) == Time(0) || eval(*e.args[1]) != Time(0));
         Time a = eval(*e.args[0]);
         Time b = eval(*e.args[1]);
-        if (op == "==") return Time(a == b);
-        if (op == "!=") return Time(a != b);
-        if (op == "<") return Time(a < b);
-        if (op == "<=") return Time(a <= b);
-        if (op == ">") return Time(a > b);
-        if (op == ">=") return Time(a >= b);
-        if (op == "+") return a + b;
-        if (op == "-") return a - b;
+        switch (op) {
+          case ExprOp::equal:
+            return Time(a == b);
+          case ExprOp::not_equal:
+            return Time(a != b);
+          case ExprOp::less:
+            return Time(a < b);
+          case ExprOp::at_most:
+            return Time(a <= b);
+          case ExprOp::greater:
+            return Time(a > b);
+          case ExprOp::at_least:
+            return Time(a >= b);
+          case ExprOp::plus:
+            return a + b;
+          case ExprOp::minus:
+            return a - b;
+          default:
+            break;
+        }
         std::int64_t x = as_int(a), y = as_int(b);
         std::int64_t product = 0;
-        if (op == "*") {
-          if (__builtin_mul_overflow(x, y, &product)) overflow(x, op, y);
+        if (op == ExprOp::times) {
+          if (__builtin_mul_overflow(x, y, &product)) overflow(x, e.spelling, y);
           return Time(product);
         }
         if (y == 0) throw std::logic_error("observer runner: division by zero");
-        if (x == INT64_MIN && y == -1) overflow(x, op, y);
-        if (op == "/") return Time(x / y);
+        if (x == INT64_MIN && y == -1) overflow(x, e.spelling, y);
+        if (op == ExprOp::divide) return Time(x / y);
         return Time(x % y);
       }
     }

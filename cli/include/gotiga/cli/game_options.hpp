@@ -12,6 +12,9 @@ namespace gotiga::cli {
 // Throws models::InputError naming the option whose value is not one of its choices.
 solver::game::QueryOptions game_query_options(const po::variables_map& vm);
 
+// --order (also `verify`'s): bfs or dfs.
+solver::SearchOrder search_order(const po::variables_map& vm);
+
 // --strategy: "", "text", "json" or "dot".
 std::string strategy_format(const po::variables_map& vm);
 

@@ -10,6 +10,7 @@
 namespace gotiga::cli {
 
 using importers::CheckedModel;
+using importers::select_control_query;
 using importers::select_queries;
 
 // Reads and checks MODEL (and QUERIES, if not empty); prints the warnings.

@@ -32,4 +32,10 @@ std::vector<const models::language::CheckedQuery*> select_queries(const CheckedM
                                                                   std::optional<int> number,
                                                                   const std::string& model_path);
 
+// The first control: query among select_queries(model, number, model_path)
+// (the one a strategy is simulated for). Throws models::InputError if there is none.
+const models::language::CheckedQuery& select_control_query(const CheckedModel& model,
+                                                           std::optional<int> number,
+                                                           const std::string& model_path);
+
 }  // namespace gotiga::importers

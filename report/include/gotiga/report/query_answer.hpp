@@ -3,8 +3,11 @@
 // timed game, or a plain query model-checked) as text, the way verifytga
 // prints it ("Property is satisfied."), and as a JSON object.
 
+#include <optional>
 #include <string>
+#include <vector>
 
+#include "gotiga/models/diagnostics.hpp"
 #include "gotiga/models/language/checked_system.hpp"
 
 namespace gotiga::report {
@@ -13,6 +16,8 @@ struct QueryAnswer {
   const models::language::CheckedQuery* query = nullptr;
   std::string status;  // satisfied, not_satisfied, refused, limit
   std::string message;
+  // status "limit": the limit met, so that the caller can name what raises it.
+  std::optional<models::LimitKind> limit_kind;
   std::string error_line;  // a refusal as printed on stderr
   std::size_t states = 0;
   double seconds = 0;      // wall-clock time
@@ -24,7 +29,8 @@ struct QueryAnswer {
   // Controller export and re-verification (report/controller.hpp).
   std::string controller_status;  // "", "passed", "failed", "limit", "refused", "none" (game lost)
   std::string controller_message;
-  std::string controller_json;  // the "recheck" JSON object
+  std::string controller_json;              // the "recheck" JSON object
+  std::vector<std::string> controller_log;  // worth logging at debug level (ControllerReport::log)
 };
 
 // "Query N: formula" and the verdict line.

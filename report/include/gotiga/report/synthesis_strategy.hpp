@@ -40,4 +40,12 @@ std::vector<std::pair<std::string, std::string>> synthesis_dot_files(solver::Zon
                                                                      const synthesis::Game& game,
                                                                      const solver::game::Strategy& strategy);
 
+// Writes synthesis_dot_files into directory `dir` (created if missing), each
+// with its PNG image when Graphviz is installed; appends the files written to
+// `written`. A missing Graphviz is a note, an image it cannot draw a warning.
+// Throws models::InputError if the directory cannot be created.
+void write_synthesis_dot_files(const std::string& dir, solver::ZoneGraph& graph, const synthesis::Game& game,
+                               const solver::game::Strategy& strategy, std::vector<std::string>& written,
+                               models::Diagnostics& diagnostics);
+
 }  // namespace gotiga::report

@@ -3,6 +3,7 @@
 // UPPAAL prints it ("Property is satisfied."), with statistics and the
 // diagnostic trace (symbolic and concrete), and as a JSON object.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,8 +17,15 @@ struct QueryOutcome {
   std::string status;  // satisfied, not_satisfied, limit, refused, needs_solve (a control: query), error
   std::string message;
   solver::CheckResult result;
-  double cpu_seconds = 0;  // result.statistics.seconds is wall-clock time
+  double cpu_seconds = 0;                   // result.statistics.seconds is wall-clock time
+  std::optional<models::Diagnostic> error;  // status "refused": the model error met in the search
 };
+
+// One symbolic query model-checked (solver::check_query) and timed. A limit
+// leaves result.limit set and its message in `message` (the caller names
+// what raises it); a model error met in the search makes it "refused".
+QueryOutcome verify_query(const models::language::CheckedSystem& system,
+                          const models::language::CheckedQuery& query, const solver::CheckOptions& options);
 
 // "satisfied", "not_satisfied" or "limit": the status word of a verdict.
 const char* verdict_status(solver::Verdict verdict);
