@@ -151,8 +151,8 @@ int run_solve(const po::variables_map& vm) {
     }
     answer.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     if (!json) {
-      // With --strategy dot stdout is the graph alone; the verdicts go to stderr.
-      std::ostream& out = strategy_format == "dot" ? std::cerr : std::cout;
+      // With --strategy dot or json stdout is the strategy alone; the verdicts go to stderr.
+      std::ostream& out = strategy_format == "dot" || strategy_format == "json" ? std::cerr : std::cout;
       out << report::answer_verdict_text(answer);
       if (!answer.strategy_text.empty())
         std::cout << answer.strategy_text << "\n";

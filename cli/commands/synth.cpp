@@ -175,7 +175,8 @@ int run_synth(const po::variables_map& vm) {
     return code;
   }
   const report::SynthText text = report::synth_text(summary);
-  std::ostream& out = strategy_format == "dot" ? std::cerr : std::cout;
+  // With --strategy dot or json stdout is the strategy alone.
+  std::ostream& out = strategy_format == "dot" || strategy_format == "json" ? std::cerr : std::cout;
   out << text.summary;
   std::cerr << text.errors;
   out << text.written;
