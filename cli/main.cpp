@@ -11,6 +11,7 @@
 #include "gotiga/cli/command.hpp"
 #include "gotiga/cli/diagnostic_output.hpp"
 #include "gotiga/cli/logging.hpp"
+#include "gotiga/cli/progress.hpp"
 #include "gotiga/models/fatal_signals.hpp"
 
 namespace {
@@ -33,7 +34,8 @@ void print_usage(std::ostream& out) {
 void add_common_options(po::options_description& options) {
   options.add_options()("help,h", "show this help")(
       "verbose,v", "log more (info); repeat as --debug for debug")("debug", "log everything (debug)")(
-      "quiet,q", "log errors only");
+      "quiet,q", "log errors only, show no progress")(
+      "progress", "show the progress of long searches on stderr even when it is not a terminal");
 }
 
 int verbosity_of(const po::variables_map& vm) {
@@ -75,7 +77,8 @@ void refuse_negative_unsigned_values(const po::parsed_options& parsed,
   }
 }
 
-int run_command(const Command& command, const std::vector<std::string>& args, int global_verbosity) {
+int run_command(const Command& command, const std::vector<std::string>& args, int global_verbosity,
+                bool global_progress) {
   po::options_description options(command.synopsis.empty() ? "gotiga " + command.name : command.synopsis);
   po::positional_options_description positional;
   command.define(options, positional);
@@ -95,8 +98,9 @@ int run_command(const Command& command, const std::vector<std::string>& args, in
     std::cerr << "gotiga " << command.name << ": " << e.what() << "\n" << options << "\n";
     return exit_bad_input;
   }
-  int verbosity = verbosity_of(vm);
-  configure_logging(verbosity != 0 ? verbosity : global_verbosity);
+  const int verbosity = verbosity_of(vm) != 0 ? verbosity_of(vm) : global_verbosity;
+  configure_logging(verbosity);
+  choose_progress(global_progress || vm.count("progress") > 0, verbosity < 0);
   try {
     return command.run(vm);
   } catch (...) {
@@ -141,5 +145,5 @@ int main(int argc, char** argv) {
   if (!command) return usage_error("unknown command '" + name + "'");
 
   std::vector<std::string> rest(args.begin() + static_cast<long>(first) + 1, args.end());
-  return run_command(*command, rest, verbosity_of(gvm));
+  return run_command(*command, rest, verbosity_of(gvm), gvm.count("progress") > 0);
 }

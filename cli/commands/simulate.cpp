@@ -13,6 +13,7 @@
 #include "gotiga/cli/game_options.hpp"
 #include "gotiga/cli/limit_options.hpp"
 #include "gotiga/cli/model_input.hpp"
+#include "gotiga/cli/progress.hpp"
 #include "gotiga/cli/synthesis_input.hpp"
 #include "gotiga/report/simulation.hpp"
 #include "gotiga/solver/game/solve_query.hpp"
@@ -77,7 +78,11 @@ int simulate(const po::variables_map& vm) {
   }
   game::check_game_restrictions(*system);
 
-  game::SolvedQuery solved = game::solve_query(*system, *query, game_query_options(vm));
+  game::QueryOptions solve_options = game_query_options(vm);
+  game::SolvedQuery solved = [&] {
+    const ProgressOnStderr progress(solve_options.solver.progress);
+    return game::solve_query(*system, *query, solve_options);
+  }();
   if (const auto& limit = solved.result.limit) throw models::ResourceLimit(limit->message, limit->kind);
   synthesis::RunChecker* run_checker = checker ? &*checker : nullptr;
   const report::SimulationContext context{

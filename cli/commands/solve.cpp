@@ -16,6 +16,7 @@
 #include "gotiga/cli/limit_options.hpp"
 #include "gotiga/cli/logging.hpp"
 #include "gotiga/cli/model_input.hpp"
+#include "gotiga/cli/progress.hpp"
 #include "gotiga/cli/query_kinds.hpp"
 #include "gotiga/exporters/file_roles.hpp"
 #include "gotiga/exporters/uppaal_xml.hpp"
@@ -44,7 +45,7 @@ Answer solve_control(const lang::CheckedSystem& system, const lang::CheckedQuery
   answer.query = &query;
   const auto start = std::chrono::steady_clock::now();
   const game::SolvedQuery solved = [&] {
-    const SolveProgress progress(options, true);
+    const ProgressOnStderr progress(options.solver.progress);
     return game::solve_query(system, query, options);
   }();
   const game::GameResult& result = solved.result;

@@ -7,7 +7,6 @@
 // and its outcome into files, the report and the exit code.
 
 #include <spdlog/spdlog.h>
-#include <sys/resource.h>
 
 #include <chrono>
 #include <filesystem>
@@ -19,10 +18,12 @@
 #include "gotiga/cli/limit_options.hpp"
 #include "gotiga/cli/logging.hpp"
 #include "gotiga/cli/model_input.hpp"
+#include "gotiga/cli/progress.hpp"
 #include "gotiga/cli/synthesis_input.hpp"
 #include "gotiga/exporters/file_roles.hpp"
 #include "gotiga/exporters/graphviz.hpp"
 #include "gotiga/exporters/uppaal_xml.hpp"
+#include "gotiga/models/memory_use.hpp"
 #include "gotiga/models/stopwatch.hpp"
 #include "gotiga/models/text.hpp"
 #include "gotiga/report/synthesis.hpp"
@@ -35,12 +36,6 @@ namespace {
 namespace lang = models::language;
 namespace game = solver::game;
 using report::ReadableStrategy;
-
-long peak_memory_kib() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss;  // KiB on Linux
-}
 
 // Refuses, before anything is read, outputs that would overwrite an input or
 // each other.
@@ -95,7 +90,7 @@ int run_synth(const po::variables_map& vm) {
                              vm.count("recheck") > 0 || !controller_file.empty()};
   synthesis::Outcome outcome;
   {
-    const SolveProgress progress(request.options, !json);
+    const ProgressOnStderr progress(request.options.solver.progress);
     outcome = synthesis::run(g, request);
   }
   const game::GameResult& result = outcome.solved.result;
@@ -161,7 +156,7 @@ int run_synth(const po::variables_map& vm) {
                               limit,
                               result.states,
                               {g.times().unfold, g.times().compose, outcome.solved.seconds, total_seconds},
-                              peak_memory_kib(),
+                              models::peak_memory_kib(),
                               written,
                               controller_report,
                               outcome.strategy ? strategy_format : "",

@@ -18,6 +18,7 @@
 #include "gotiga/cli/limit_options.hpp"
 #include "gotiga/cli/logging.hpp"
 #include "gotiga/cli/model_input.hpp"
+#include "gotiga/cli/progress.hpp"
 #include "gotiga/models/language/checked_system.hpp"
 #include "gotiga/models/text.hpp"
 #include "gotiga/report/verification.hpp"
@@ -62,9 +63,6 @@ int run_verify(const po::variables_map& vm) {
   // Only --trace asks for traces: keeping what a trace needs (the zones of
   // covered states) costs memory, and an output format must not change the search.
   options.want_trace = with_trace;
-  if (stderr_is_terminal() && !json) {
-    options.progress = [](const solver::Progress& p) { std::cerr << report::progress_line(p) << std::flush; };
-  }
 
   const auto checked = load_checked_model(model, query_path);
   std::optional<int> number;
@@ -91,9 +89,11 @@ int run_verify(const po::variables_map& vm) {
     spdlog::info("verifying query {}: {}", q->index + 1, models::one_line(q->formula));
     try {
       const std::clock_t cpu_start = std::clock();
-      o.result = solver::check_query(checked->system, *q, options);
+      {
+        const ProgressOnStderr progress(options.progress);
+        o.result = solver::check_query(checked->system, *q, options);
+      }
       o.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
-      if (options.progress) std::cerr << report::progress_line_clear() << std::flush;
       o.status = report::verdict_status(o.result.verdict);
       any_false |= o.result.verdict == solver::Verdict::not_satisfied;
       if (o.result.limit) {
@@ -101,7 +101,6 @@ int run_verify(const po::variables_map& vm) {
         any_limit = true;
       }
     } catch (const solver::ModelError& e) {
-      if (options.progress) std::cerr << report::progress_line_clear() << std::flush;
       o.status = "refused";
       o.message = model_error_text(e);
       any_refused = true;

@@ -1,11 +1,5 @@
 #include "gotiga/cli/game_options.hpp"
 
-#include <chrono>
-#include <iostream>
-
-#include "gotiga/cli/logging.hpp"
-#include "gotiga/models/stopwatch.hpp"
-
 namespace gotiga::cli {
 
 namespace game = solver::game;
@@ -51,19 +45,6 @@ std::string strategy_format(const po::variables_map& vm) {
   if (!format.empty() && format != "text" && format != "json" && format != "dot")
     throw models::InputError({}, "--strategy must be text, json or dot, not '" + format + "'");
   return format;
-}
-
-SolveProgress::SolveProgress(game::QueryOptions& options, bool enabled) {
-  if (!enabled || !stderr_is_terminal()) return;
-  shown_ = true;
-  options.solver.progress = [](const solver::Progress& p) {
-    std::cerr << "\r  states " << p.explored << ", waiting " << p.waiting << ", "
-              << static_cast<long>(p.seconds) << " s   " << std::flush;
-  };
-}
-
-SolveProgress::~SolveProgress() {
-  if (shown_) std::cerr << "\r" << std::string(60, ' ') << "\r" << std::flush;
 }
 
 }  // namespace gotiga::cli

@@ -2,6 +2,7 @@
 
 #include "gotiga/cli/game_options.hpp"
 #include "gotiga/cli/limit_options.hpp"
+#include "gotiga/cli/progress.hpp"
 #include "gotiga/models/diagnostics.hpp"
 #include "gotiga/report/buchi.hpp"
 #include "gotiga/report/cooperative.hpp"
@@ -27,7 +28,7 @@ report::QueryAnswer answer_cooperative(const lang::CheckedSystem& system, const 
   report::QueryAnswer answer;
   answer.query = &query;
   game::SolvedCooperative solved = [&] {
-    const SolveProgress progress(options, true);
+    const ProgressOnStderr progress(options.solver.progress);
     return game::solve_cooperative(system, query, options);
   }();
   answer.states = solved.states;
@@ -61,7 +62,7 @@ report::QueryAnswer answer_buchi(const lang::CheckedSystem& system, const lang::
   report::QueryAnswer answer;
   answer.query = &query;
   const std::unique_ptr<game::SolvedBuchi> solved = [&] {
-    const SolveProgress progress(options, true);
+    const ProgressOnStderr progress(options.solver.progress);
     return game::solve_buchi(system, query, options);
   }();
   answer.states = solved->states;

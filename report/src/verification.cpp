@@ -119,16 +119,4 @@ std::string queries_json(const std::string& file, const std::vector<std::string>
   return out.str();
 }
 
-std::string progress_line(const solver::Progress& p) {
-  std::ostringstream out;
-  out << "\r  explored " << p.explored << ", waiting " << p.waiting << ", stored " << p.stored << ", "
-      << static_cast<std::size_t>(p.seconds > 0 ? static_cast<double>(p.explored) / p.seconds : 0)
-      << " states/s   ";
-  return out.str();
-}
-
-std::string progress_line_clear() {
-  return "\r" + std::string(70, ' ') + "\r";
-}
-
 }  // namespace gotiga::report

@@ -22,7 +22,7 @@ struct LimitReached {
 class SearchMonitor {
  public:
   explicit SearchMonitor(const CheckOptions& options)
-      : options_(options), start_(std::chrono::steady_clock::now()), last_(start_) {}
+      : options_(options), start_(std::chrono::steady_clock::now()), last_(start_ - report_interval) {}
 
   // Called once per expanded state.
   void tick(std::size_t explored, std::size_t waiting, std::size_t stored, std::size_t memory_bytes) {
@@ -42,7 +42,7 @@ class SearchMonitor {
                          models::LimitKind::memory, explored, stored, memory_bytes};
     if (!options_.progress) return;
     const auto now = std::chrono::steady_clock::now();
-    if (now - last_ < std::chrono::milliseconds(500)) return;
+    if (now - last_ < report_interval) return;
     last_ = now;
     options_.progress({explored, waiting, stored, seconds()});
   }
@@ -51,6 +51,8 @@ class SearchMonitor {
   }
 
  private:
+  // The first report comes at once, the next ones at most this often.
+  static constexpr std::chrono::milliseconds report_interval{500};
   const CheckOptions& options_;
   std::chrono::steady_clock::time_point start_, last_;
 };

@@ -1,8 +1,7 @@
 #pragma once
 // The options of the commands that solve games (solve, synth, simulate),
 // read one way: --algorithm, --order, --priority, --max-states,
-// --max-successors (each where the command has it), --strategy, and the
-// progress line on a terminal.
+// --max-successors (each where the command has it) and --strategy.
 
 #include "gotiga/cli/command.hpp"
 #include "gotiga/solver/game/solve_query.hpp"
@@ -14,18 +13,5 @@ solver::game::QueryOptions game_query_options(const po::variables_map& vm);
 
 // --strategy: "", "text", "json" or "dot".
 std::string strategy_format(const po::variables_map& vm);
-
-// Shows "states N, waiting M, T s" on stderr while `options` solve, when
-// stderr is a terminal and `enabled`; clears it when destroyed.
-class SolveProgress {
- public:
-  SolveProgress(solver::game::QueryOptions& options, bool enabled);
-  ~SolveProgress();
-  SolveProgress(const SolveProgress&) = delete;
-  SolveProgress& operator=(const SolveProgress&) = delete;
-
- private:
-  bool shown_ = false;
-};
 
 }  // namespace gotiga::cli

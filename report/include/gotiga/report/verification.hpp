@@ -29,9 +29,4 @@ std::string outcome_json(const QueryOutcome& outcome);
 // (outcome_json, answer_json) and the exit code.
 std::string queries_json(const std::string& file, const std::vector<std::string>& queries, int exit_code);
 
-// The search's progress as one line rewritten in place on a terminal.
-std::string progress_line(const solver::Progress& progress);
-// Blanks that line.
-std::string progress_line_clear();
-
 }  // namespace gotiga::report
