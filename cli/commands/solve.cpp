@@ -12,6 +12,7 @@
 #include "gotiga/cli/game_options.hpp"
 #include "gotiga/cli/limit_options.hpp"
 #include "gotiga/cli/model_input.hpp"
+#include "gotiga/cli/progress.hpp"
 #include "gotiga/exporters/file_roles.hpp"
 #include "gotiga/models/text.hpp"
 #include "gotiga/report/query_kinds.hpp"
@@ -66,14 +67,14 @@ int run_solve(const po::variables_map& vm) {
                                                                    : "cooperative queries (E<> control:)") +
                         "; use text or json");
     Answer answer = [&] {
-      const SolveProgress progress(request.options, true);
+      const ProgressOnStderr progress(request.options.solver.progress);
       return report::answer_query(model->system, *q, request);
     }();
     if (answer.limit_kind) answer.message = with_limit_option(answer.message, *answer.limit_kind);
     for (const auto& line : answer.controller_log) spdlog::debug("{}", line);
     if (!json) {
-      // With --strategy dot stdout is the graph alone; the verdicts go to stderr.
-      std::ostream& out = strategy_format == "dot" ? std::cerr : std::cout;
+      // With --strategy dot or json stdout is the strategy alone; the verdicts go to stderr.
+      std::ostream& out = strategy_format == "dot" || strategy_format == "json" ? std::cerr : std::cout;
       out << report::answer_verdict_text(answer);
       if (!answer.strategy_text.empty())
         std::cout << answer.strategy_text << "\n";

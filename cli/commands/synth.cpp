@@ -15,6 +15,7 @@
 #include "gotiga/cli/game_options.hpp"
 #include "gotiga/cli/limit_options.hpp"
 #include "gotiga/cli/model_input.hpp"
+#include "gotiga/cli/progress.hpp"
 #include "gotiga/cli/synthesis_input.hpp"
 #include "gotiga/exporters/file_roles.hpp"
 #include "gotiga/exporters/uppaal_xml.hpp"
@@ -78,7 +79,7 @@ int run_synth(const po::variables_map& vm) {
                              vm.count("recheck") > 0 || !controller_file.empty()};
   synthesis::Outcome outcome;
   {
-    const SolveProgress progress(request.options, !json);
+    const ProgressOnStderr progress(request.options.solver.progress);
     outcome = synthesis::run(g, request);
   }
   const game::GameResult& result = outcome.solved.result;
@@ -155,7 +156,8 @@ int run_synth(const po::variables_map& vm) {
     return code;
   }
   const report::SynthText text = report::synth_text(summary);
-  std::ostream& out = strategy_format == "dot" ? std::cerr : std::cout;
+  // With --strategy dot or json stdout is the strategy alone.
+  std::ostream& out = strategy_format == "dot" || strategy_format == "json" ? std::cerr : std::cout;
   out << text.summary;
   std::cerr << text.errors;
   out << text.written;

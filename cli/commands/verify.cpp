@@ -19,6 +19,7 @@
 #include "gotiga/cli/limit_options.hpp"
 #include "gotiga/cli/logging.hpp"
 #include "gotiga/cli/model_input.hpp"
+#include "gotiga/cli/progress.hpp"
 #include "gotiga/models/language/checked_system.hpp"
 #include "gotiga/models/text.hpp"
 #include "gotiga/report/verification.hpp"
@@ -49,9 +50,6 @@ int run_verify(const po::variables_map& vm) {
   // Only --trace asks for traces: keeping what a trace needs (the zones of
   // covered states) costs memory, and an output format must not change the search.
   options.want_trace = with_trace;
-  if (stderr_is_terminal() && !json) {
-    options.progress = [](const solver::Progress& p) { std::cerr << report::progress_line(p) << std::flush; };
-  }
 
   const auto checked = load_checked_model(model, query_path);
   std::optional<int> number;
@@ -73,8 +71,10 @@ int run_verify(const po::variables_map& vm) {
     } else {
       any_checked = true;
       spdlog::info("verifying query {}: {}", q->index + 1, models::one_line(q->formula));
-      o = report::verify_query(checked->system, *q, options);
-      if (options.progress) std::cerr << report::progress_line_clear() << std::flush;
+      {
+        const ProgressOnStderr progress(options.progress);
+        o = report::verify_query(checked->system, *q, options);
+      }
       if (o.result.limit) o.message = with_limit_option(o.message, o.result.limit->kind);
       if (o.error) print_diagnostics({*o.error});
     }

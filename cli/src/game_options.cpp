@@ -1,9 +1,6 @@
 #include "gotiga/cli/game_options.hpp"
 
-#include <iostream>
-
 #include "gotiga/cli/choice_option.hpp"
-#include "gotiga/cli/logging.hpp"
 
 namespace gotiga::cli {
 
@@ -33,19 +30,6 @@ solver::SearchOrder search_order(const po::variables_map& vm) {
 std::string strategy_format(const po::variables_map& vm) {
   if (!vm.count("strategy") || vm["strategy"].as<std::string>().empty()) return "";
   return choice<std::string>(vm, "strategy", {{"text", "text"}, {"json", "json"}, {"dot", "dot"}});
-}
-
-SolveProgress::SolveProgress(game::QueryOptions& options, bool enabled) {
-  if (!enabled || !stderr_is_terminal()) return;
-  shown_ = true;
-  options.solver.progress = [](const solver::Progress& p) {
-    std::cerr << "\r  states " << p.explored << ", waiting " << p.waiting << ", "
-              << static_cast<long>(p.seconds) << " s   " << std::flush;
-  };
-}
-
-SolveProgress::~SolveProgress() {
-  if (shown_) std::cerr << "\r" << std::string(60, ' ') << "\r" << std::flush;
 }
 
 }  // namespace gotiga::cli
