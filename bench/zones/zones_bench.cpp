@@ -213,6 +213,38 @@ void BM_PredT(benchmark::State& state) {
   state.counters["result_zones"] = benchmark::Counter(static_cast<double>(result_size) / 16.0);
 }
 
+// Federation::reduce on fragments as the game solver produces them: a zone cut into pieces by
+// another (then merged back across the cut), the other's part inside, and two unrelated zones.
+void BM_Reduce(benchmark::State& state) {
+  Inputs in(dimension_of(state));
+  std::vector<Federation> inputs;
+  std::size_t before = 0, after = 0;
+  for (int k = 0; k < 16; ++k) {
+    const DBM whole = in.zone();
+    const DBM cut = in.zone_meeting(whole);
+    Federation f = subtract(whole, cut);
+    DBM inside(whole);
+    inside.intersect(cut);
+    f.append(std::move(inside));
+    f.append(in.zone());
+    f.append(in.zone());
+    before += f.size();
+    Federation reduced(f);
+    reduced.reduce();
+    after += reduced.size();
+    inputs.push_back(std::move(f));
+  }
+  std::size_t k = 0;
+  for (auto _ : state) {
+    Federation f(inputs[k % 16]);
+    f.reduce();
+    benchmark::DoNotOptimize(f);
+    ++k;
+  }
+  state.counters["zones_in"] = benchmark::Counter(static_cast<double>(before) / 16.0);
+  state.counters["zones_out"] = benchmark::Counter(static_cast<double>(after) / 16.0);
+}
+
 void BM_ExtrapolateMaxBounds(benchmark::State& state) {
   Inputs in(dimension_of(state));
   const std::vector<std::int32_t> max(in.dim(), K / 2);
@@ -234,6 +266,7 @@ BENCHMARK(BM_InclusionRandom) GOTIGA_ZONE_DIMS;
 BENCHMARK(BM_SubtractZones) GOTIGA_ZONE_DIMS;
 BENCHMARK(BM_SubtractFederations) GOTIGA_ZONE_DIMS;
 BENCHMARK(BM_PredT) GOTIGA_ZONE_DIMS;
+BENCHMARK(BM_Reduce) GOTIGA_ZONE_DIMS;
 BENCHMARK(BM_ExtrapolateMaxBounds) GOTIGA_ZONE_DIMS;
 
 }  // namespace

@@ -116,6 +116,59 @@ TEST(Federation, ReduceMergesAdjacentZones) {
   EXPECT_EQ(k.zones()[0], interval(Bound::weak(0), Bound::weak(2)));
 }
 
+// Two clocks: the merge test must look at diagonal bounds and their strictness too.
+TEST(Federation, ReduceMergesAcrossDiagonals) {
+  auto triangle = [](Bound x_minus_y) {  // x <= 2, y <= 2, x - y ≺ c
+    DBM z = DBM::universal(3);
+    z.constrain(1, 0, Bound::weak(2));
+    z.constrain(2, 0, Bound::weak(2));
+    z.constrain(1, 2, x_minus_y);
+    return z;
+  };
+  auto below = [&](Bound y_minus_x) {  // x <= 2, y <= 2, y - x ≺ c
+    DBM z = DBM::universal(3);
+    z.constrain(1, 0, Bound::weak(2));
+    z.constrain(2, 0, Bound::weak(2));
+    z.constrain(2, 1, y_minus_x);
+    return z;
+  };
+  DBM square = DBM::universal(3);
+  square.constrain(1, 0, Bound::weak(2));
+  square.constrain(2, 0, Bound::weak(2));
+  // x <= y and y < x: the two halves of the square, the diagonal in one of them.
+  Federation halves(3);
+  halves.append(triangle(Bound::weak(0)));
+  halves.append(below(Bound::strict(0)));
+  halves.reduce();
+  ASSERT_EQ(halves.size(), 1u);
+  EXPECT_EQ(halves.zones()[0], square);
+  // x < y and y < x: the diagonal is missing, so the union is not convex.
+  Federation open_halves(3);
+  open_halves.append(triangle(Bound::strict(0)));
+  open_halves.append(below(Bound::strict(0)));
+  open_halves.reduce();
+  EXPECT_EQ(open_halves.size(), 2u);
+  EXPECT_FALSE(open_halves.contains(std::vector<std::int64_t>{0, 1, 1}, 1));
+  // An L shape (the square minus its corner x > 1, y > 1) is not convex.
+  DBM corner = square;
+  corner.constrain(0, 1, Bound::strict(-1));
+  corner.constrain(0, 2, Bound::strict(-1));
+  Federation l_shape = subtract(square, corner);
+  const std::size_t pieces = l_shape.size();
+  l_shape.reduce();
+  EXPECT_EQ(l_shape.size(), pieces);
+  EXPECT_TRUE(l_shape.set_equals(subtract(square, corner)));
+  // Equal members (a tie) leave one; the empty federation stays empty.
+  Federation twice(3);
+  twice.append(square);
+  twice.append(square);
+  twice.reduce();
+  EXPECT_EQ(twice.size(), 1u);
+  Federation none(3);
+  none.reduce();
+  EXPECT_TRUE(none.is_empty());
+}
+
 TEST(FederationProperty, UnionIntersectionSubtraction) {
   ZoneRandom random(201);
   for (int c = 0; c < kCases; ++c) {

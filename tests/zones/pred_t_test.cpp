@@ -136,6 +136,39 @@ TEST(PredTProperty, LargerDimensions) {
   check_random_pred_t(304, 500, 5, 6, 2, 2);
 }
 
+// The game solver cuts G and B to the future of its zone within the (convex) invariant before
+// Pred_t (Arena::timed_predecessor): on the zone nothing changes, since every delay path from it
+// stays there. Checked exactly (set equality) and against the oracle on points.
+TEST(PredTProperty, CuttingToTheZonesFutureIsExact) {
+  ZoneRandom random(305);
+  constexpr int K = 4;
+  int cut_bad = 0;
+  for (int c = 0; c < 1500; ++c) {
+    const std::uint32_t n = 2 + static_cast<std::uint32_t>(c) % 4;
+    const Federation good = random.federation(n, K, 3);
+    const Federation bad = random.federation(n, K, 4);
+    DBM zone = random.zone(n, K);
+    const DBM invariant = c % 3 == 0 ? DBM::universal(n) : random.zone(n, K);
+    if (!zone.intersect(invariant)) continue;
+    DBM future(zone);
+    future.up();
+    ASSERT_TRUE(future.intersect(invariant));
+    const Federation cut = predecessor_safe_delay(good & Federation(future), bad & Federation(future), zone);
+    const Federation whole = predecessor_safe_delay(good & Federation(invariant), bad) & Federation(zone);
+    ASSERT_TRUE(cut.set_equals(whole)) << "case " << c;
+    cut_bad += !bad.is_subset_of(Federation(future));
+    std::vector<const DBM*> around{&zone, &future};
+    for (const DBM& z : good) around.push_back(&z);
+    for (const DBM& z : bad) around.push_back(&z);
+    for (const Point& x : random.points_around(around, n, K + 2, 16)) {
+      const bool expected =
+          testing::in_zone(zone, x) && testing::in_pred_t(good & Federation(invariant), bad, x);
+      ASSERT_EQ(contains(cut, x), expected) << "case " << c;
+    }
+  }
+  EXPECT_GT(cut_bad, 300);
+}
+
 TEST(PredEnvironment, EscapeAtTheArrivalInstantDoesNotBlock) {
   // good: x = 2; escape: x >= 2 (the controller could escape exactly when the environment arrives).
   const Federation good(interval(Bound::weak(-2), Bound::weak(2)));

@@ -59,13 +59,37 @@ void Arena::expand_all(const ProgressCallback& progress, std::chrono::steady_clo
   }
 }
 
-Federation Arena::timed_predecessor(std::uint32_t n, Federation good, const Federation& bad,
+Federation Arena::timed_predecessor(std::uint32_t n, Federation good, Federation bad,
                                     const Federation& goal) {
   const GameNode& node = nodes_[n];
-  const Federation invariant(graph_.invariant(node.discrete));
-  good &= invariant;
-  Federation w = graph_.delay_allowed(node.discrete) ? zones::predecessor_safe_delay(good, bad) : good - bad;
-  return (w | goal) & Federation(node.zone) & invariant;
+  const DBM& invariant = graph_.invariant(node.discrete);
+  DBM within(node.zone);
+  Federation w(dimension());
+  if (within.intersect(invariant)) {
+    if (graph_.delay_allowed(node.discrete)) {
+      // Only the points a delay from the zone can reach matter: every path from `within` stays in
+      // its future within the (convex) invariant, so cutting both sets to it is exact. It drops
+      // the pieces the predecessors of the edges bring from outside the zone, which would
+      // otherwise fragment every intersection below.
+      DBM reachable(within);
+      reachable.up();
+      if (reachable.intersect(invariant)) {
+        good &= reachable;
+        bad &= reachable;
+        good.reduce();
+        bad.reduce();
+        w = zones::predecessor_safe_delay(good, bad, within);
+      }
+    } else {
+      good &= within;
+      w = std::move(good);
+      w -= bad;
+    }
+  }
+  w |= goal;
+  w &= node.zone;
+  w &= invariant;
+  return w;
 }
 
 std::vector<std::uint32_t> Arena::expand(std::uint32_t n) {
@@ -223,19 +247,7 @@ Federation Arena::evaluate_reachability(std::uint32_t n) {
       }
     }
   }
-  // Delays must stay within the invariant (extrapolated zones may exceed it).
-  good.intersect(graph_.invariant(node.discrete));
-  Federation result(dimension());
-  if (graph_.delay_allowed(node.discrete)) {
-    result = zones::predecessor_safe_delay(good, bad);
-  } else {
-    result = std::move(good);
-    result.subtract(bad);
-  }
-  result.add(q);
-  result.intersect(node.zone);
-  result.intersect(graph_.invariant(node.discrete));
-  return result;
+  return timed_predecessor(n, std::move(good), std::move(bad), q);
 }
 
 // Lose = bad ∪ PredEnv( (Lose ∪ Pred_u(Lose')) − q,  Pred_c(Z' − Lose') ∪ q ) ∩ Z
@@ -273,9 +285,10 @@ Federation Arena::evaluate_safety(std::uint32_t n) {
 bool Arena::update(std::uint32_t n, Federation value) {
   GameNode& node = nodes_[n];
   Federation& current = objective_.kind == ObjectiveKind::reachability ? node.winning : node.losing;
-  if (value.is_subset_of(current)) return false;
+  // One subtraction decides both whether the set grew and what the new layer is.
   Federation added(value);
   added.subtract(current);
+  if (added.is_empty()) return false;
   added.reduce();
   value.reduce();
   current = std::move(value);

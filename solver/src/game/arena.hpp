@@ -70,7 +70,7 @@ class Arena {
   // zone (within the invariant) that reach `good` by waiting without
   // touching `bad` first (just `good - bad` where time may not pass), or are
   // in `goal`.
-  zones::Federation timed_predecessor(std::uint32_t n, zones::Federation good, const zones::Federation& bad,
+  zones::Federation timed_predecessor(std::uint32_t n, zones::Federation good, zones::Federation bad,
                                       const zones::Federation& goal);
 
   const Transition& transition(const GameNode& node, const GameNode::Edge& edge) {

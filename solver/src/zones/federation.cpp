@@ -278,24 +278,49 @@ bool closures_disjoint(const DBM& a, const DBM& b) {
     }
   return false;
 }
+
+// a ∪ b is convex, given hull = their convex hull: hull − a ⊆ b. In canonical form hull's entries
+// are the entrywise maxima, so hull − a is the union of hull ∧ ¬c over the entries c of a that
+// are tighter than hull's (redundant entries only add overlapping pieces). Each piece is tested
+// against b as soon as it is formed, stopping at the first that sticks out; no minimal-constraint
+// computation is needed.
+bool union_is_convex(const DBM& a, const DBM& b, const DBM& hull) {
+  const std::uint32_t n = a.dimension();
+  for (std::uint32_t i = 0; i < n; ++i) {
+    for (std::uint32_t j = 0; j < n; ++j) {
+      const Bound limit = a.at(i, j);
+      if (i == j || !(limit < hull.at(i, j))) continue;
+      DBM piece(hull);
+      if (!piece.constrain(j, i, limit.complement())) continue;
+      if (!piece.is_subset_of(b)) return false;
+    }
+  }
+  return true;
+}
 }  // namespace
 
 void Federation::reduce() {
   remove_included();
+  // Passes over all pairs until one merges nothing. A merged hull stays in place and is compared
+  // with the members after it in the same pass (and with all of them in the next), rather than
+  // restarting at the first pair after every merge.
   bool merged = true;
   while (merged) {
     merged = false;
-    for (std::size_t a = 0; a < zones_.size() && !merged; ++a) {
-      for (std::size_t b = a + 1; b < zones_.size() && !merged; ++b) {
-        if (closures_disjoint(zones_[a], zones_[b])) continue;
-        DBM hull(zones_[a]);
-        hull.convex_hull_with(zones_[b]);
-        // The union is convex iff hull − a ⊆ b (b is convex, so member-wise inclusion is exact).
-        Federation outside_a = zones::subtract(hull, zones_[a]);
-        if (!outside_a.is_subset_of(zones_[b])) continue;
-        zones_[a] = std::move(hull);
-        zones_.erase(zones_.begin() + static_cast<std::ptrdiff_t>(b));
-        merged = true;
+    for (std::size_t a = 0; a < zones_.size(); ++a) {
+      for (std::size_t b = a + 1; b < zones_.size();) {
+        if (!closures_disjoint(zones_[a], zones_[b])) {
+          DBM hull(zones_[a]);
+          hull.convex_hull_with(zones_[b]);
+          if (union_is_convex(zones_[a], zones_[b], hull)) {
+            zones_[a] = std::move(hull);
+            zones_[b] = std::move(zones_.back());
+            zones_.pop_back();
+            merged = true;
+            continue;  // b now holds another member
+          }
+        }
+        ++b;
       }
     }
     if (merged) remove_included();
