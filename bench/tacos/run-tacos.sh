@@ -4,14 +4,22 @@
 # control problems: TACoS's robot with camera and its railroad crossing,
 # scaled by the number of crossings and their distances. Prints per problem
 # the verdict, CPU time (user+sys, s) and peak memory (MB) of each tool, and
-# the ratios TACoS/gotiga.
+# the ratios TACoS/gotiga. For problems whose constraints use bounded
+# obligations (windows with a positive lower bound), also gotiga's chosen K
+# and whether its verdict is exact.
 #
 #   bench/tacos/run-tacos.sh [gotiga-binary]
 #   TACOS_BIN=...          the `tacos` app (default: `tacos` on PATH)
 #   TACOS_TIMEOUT=600      seconds per TACoS run (a timeout is reported as such)
 #   TACOS_THREADS=single   or `multi` (TACoS's default thread pool)
 #   TACOS_RUNS=3           TACoS runs per problem (its time depends on heap layout, see below)
+#   ROBOT=1                0 skips the two robot problems
 #   RAILROADS="2;3;2 2"    railroad instances: distances per crossing, `;` between instances
+#                          (empty: none)
+#   WINDOWS="--hold (1,2)|2 2;--reopen [1,2)|2"
+#                          railroad instances with timing windows (gen_railroad.py's
+#                          --hold/--reopen, then `|` and the distances), `;` between instances
+#                          (empty: none; railroad-hold/ and railroad-reopen/ always run)
 #
 # The script never builds TACoS.
 set -euo pipefail
@@ -21,7 +29,8 @@ gotiga="${1:-${GOTIGA_BIN:-$root/build/bin/gotiga}}"
 tacos="${TACOS_BIN:-$(command -v tacos || echo tacos)}"
 timeout_s="${TACOS_TIMEOUT:-600}"
 threads="${TACOS_THREADS:-single}"
-railroads="${RAILROADS:-1;2;4;8;1 1;2 2;2 4;4 4}"
+railroads="${RAILROADS-1;2;4;8;1 1;2 2;2 4;4 4}"
+windows="${WINDOWS---hold [1,2)|2;--reopen [1,2)|2;--hold (1,2)|2 2;--reopen (0,1]|2 2}"
 
 [ -x "$gotiga" ] || { echo "run-tacos.sh: no gotiga binary at $gotiga (pass it as the first argument)" >&2; exit 2; }
 [ -x "$tacos" ] || { echo "run-tacos.sh: no TACoS binary at $tacos (set TACOS_BIN; see bench/tacos/README.md)" >&2; exit 2; }
@@ -90,20 +99,40 @@ compare() {  # label dir
   read -r gc gm grc <<<"$(run_timed "$work/gotiga.log" "$gotiga" synth --platform "$dir/platform.xml" \
     --constraints "$dir/constraints.mtl")"
   gv=$(gotiga_verdict "$grc")
-  local mark=""
+  local mark="" ks exactness
   [ "$tv" = "$gv" ] || mark="  <-- verdicts differ"
   [ "$tv" = timeout ] && mark="  (TACoS stopped at ${timeout_s}s: ratio is a lower bound)"
+  # bounded obligations: the K per constraint (`obligations NAME: K = n, ...`) and exactness
+  ks=$(sed -n 's/^obligations .*: K = \([0-9]*\).*/\1/p' "$work/gotiga.log" | sort -un | paste -sd/)
+  if [ -n "$ks" ]; then
+    exactness=$(sed -n 's/^exactness *\([a-z]*\).*/\1/p' "$work/gotiga.log" | head -1)
+    mark="  [K = $ks, ${exactness:-no exactness line}]$mark"
+  fi
   printf "%-20s | %-10s %-15s %-13s | %-10s %7s %6s | %-13s %s%s\n" "$label" "$tv" "$cmin-$cmax" "$mmin-$mmax" \
     "$gv" "$gc" "$gm" "$(ratio "$cmin" "$gc")-$(ratio "$cmax" "$gc")" "$(ratio "$mmin" "$gm")-$(ratio "$mmax" "$gm")" "$mark"
   if [[ "$gv" == error* ]]; then sed 's/^/    gotiga: /' "$work/gotiga.log" | head -5; fi
 }
 
-compare "robot-camera" "$here/robot-camera"
-compare "robot, final: robot" "$here/robot-camera-robot-final"
+if [ "${ROBOT:-1}" != 0 ]; then
+  compare "robot-camera" "$here/robot-camera"
+  compare "robot, final: robot" "$here/robot-camera-robot-final"
+fi
 IFS=';' read -r -a instances <<<"$railroads"
 for distances in "${instances[@]}"; do
   read -r -a ds <<<"$distances"
   dir="$work/railroad-${distances// /-}"
   python3 "$here/gen_railroad.py" "$dir" "${ds[@]}"
   compare "railroad ${#ds[@]}x (${distances// /,})" "$dir"
+done
+compare "hold (1,2) 1x (2)" "$here/railroad-hold"
+compare "reopen (0,1] 1x (2)" "$here/railroad-reopen"
+IFS=';' read -r -a instances <<<"$windows"
+for instance in "${instances[@]}"; do
+  window=${instance%%|*}
+  distances=${instance#*|}
+  read -r -a ds <<<"$distances"
+  read -r -a window_args <<<"$window"
+  dir="$work/window-$(echo "$window $distances" | tr -c 'A-Za-z0-9' '-')"
+  python3 "$here/gen_railroad.py" "${window_args[@]}" "$dir" "${ds[@]}"
+  compare "${window#--} ${#ds[@]}x (${distances// /,})" "$dir"
 done
