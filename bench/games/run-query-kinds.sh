@@ -29,12 +29,4 @@ bench() {  # label model goal
     "$t1" "$m1" "$s1" "${v1:0:5}" "$t2" "$m2" "$s2" "${v2:0:5}" "$t3" "$m3" "$s3" "${v3:0:5}" "$ratios"
 }
 
-bench "concur05" "$corpus/concur05.xml" "Main.goal"
-for plates in 1 2 3; do
-  sed "s/const int PLATES = 05;/const int PLATES = $plates;/" "$corpus/prodcell-control-det.xml" >"$work/prodcell-$plates.xml"
-  bench "prodcell, $plates plates" "$work/prodcell-$plates.xml" "forall (i:int[0,PLATES-1]) Plate(i).Safe"
-done
-for doors in 1 2 3; do
-  python3 bench/games/gen-doors.py "$doors" "$work/doors-$doors.xml"
-  bench "doors, $doors doors" "$work/doors-$doors.xml" "Robot.Done"
-done
+bench_query_kind_games

@@ -15,7 +15,9 @@
 #include "gotiga/cli/model_input.hpp"
 #include "gotiga/cli/synthesis_input.hpp"
 #include "gotiga/report/simulation.hpp"
+#include "gotiga/report/time_optimal.hpp"
 #include "gotiga/solver/game/solve_query.hpp"
+#include "gotiga/solver/game/time_optimal.hpp"
 #include "gotiga/synthesis/simulation.hpp"
 
 namespace gotiga::cli {
@@ -76,10 +78,17 @@ int simulate(const po::variables_map& vm) {
     system = &model->system;
   }
   game::check_game_restrictions(*system);
-
-  game::SolvedQuery solved = game::solve_query(*system, *query, game_query_options(vm));
+  std::unique_ptr<game::SolvedTimeOptimal> fastest;
+  if (vm.count("fastest") || query->kind == lang::QueryKind::control_time_optimal)
+    fastest = game::solve_time_optimal(*system, *query, game_query_options(vm));
+  if (fastest && fastest->limit) throw models::ResourceLimit(fastest->limit->message, fastest->limit->kind);
+  game::SolvedQuery solved =
+      fastest ? std::move(fastest->solved) : game::solve_query(*system, *query, game_query_options(vm));
   if (const auto& limit = solved.result.limit) throw models::ResourceLimit(limit->message, limit->kind);
-  synthesis::RunChecker* run_checker = checker ? &*checker : nullptr;
+  // The checker reads the synthesis game's system, not the time-optimal game's copy.
+  synthesis::RunChecker* run_checker = checker && !fastest ? &*checker : nullptr;
+  if (checker && fastest)
+    spdlog::warn("--fastest: runs are checked against the objective and its time bound only");
   const report::SimulationContext context{
       *solved.graph, *query,         synth ? &*synth : nullptr, run_checker,
       options,       solved.seconds, vm.count("all-steps") > 0};
@@ -99,6 +108,7 @@ int simulate(const po::variables_map& vm) {
   const int code = summary.failed_runs == 0 ? exit_success : exit_not_satisfied;
   std::cout << (json ? report::play_summary_json(context, summary, code)
                      : report::play_summary_text(context, summary));
+  if (fastest && !json) std::cout << report::fastest_play_text(*fastest, summary.latest_goal);
   return code;
 }
 
@@ -107,7 +117,7 @@ const CommandRegistrar registrar{Command{
     "play the synthesised strategy against a random environment and check every run (objective, MTL, Golog)",
     "gotiga simulate (MODEL.xml [--query N] | [--program P.golog] [--platform R.xml ...] (one or both) "
     "[--constraints C.mtl] [--goal PRED]) [--runs N] [--seed S] [--max-steps K] [--show K [--all-steps]] "
-    "[--json]",
+    "[--fastest] [--json]",
     [](po::options_description& options, po::positional_options_description& positional) {
       options.add_options()("model", po::value<std::string>(), "a UPPAAL-TIGA model with a control: query")(
           "queries", po::value<std::string>(), "a .q query file for MODEL (replaces embedded queries)")(
@@ -124,6 +134,7 @@ const CommandRegistrar registrar{Command{
           "max-successors", max_successors_value(), max_successors_help)("show", po::value<long>(),
                                                                          "also print run number K (from 1)")(
           "all-steps", "with --show: every step, the observers' zero-time bookkeeping included")(
+          "fastest", "play the fastest controller (least worst-case completion time); no run may exceed it")(
           "json", "print the summary as JSON on stdout");
       positional.add("model", 1).add("queries", 1);
     },

@@ -27,6 +27,7 @@
 #include "gotiga/models/text.hpp"
 #include "gotiga/report/synthesis.hpp"
 #include "gotiga/report/synthesis_strategy.hpp"
+#include "gotiga/report/time_optimal.hpp"
 #include "gotiga/synthesis/run.hpp"
 
 namespace gotiga::cli {
@@ -73,6 +74,10 @@ int run_synth(const po::variables_map& vm) {
 
   const synthesis::Inputs inputs = synthesis_inputs(vm);
   check_files(vm, inputs, export_options.profile);
+  if (vm.count("fastest") && (vm.count("dot") || strategy_format == "dot"))
+    throw models::InputError({},
+                             "--fastest: the fastest controller's strategy is not drawn yet (no --dot, "
+                             "no --strategy dot)");
   synthesis::Game g = build_game_reporting(inputs);
   game::check_game_restrictions(g.system());
 
@@ -92,7 +97,7 @@ int run_synth(const po::variables_map& vm) {
   const bool want_dot = vm.count("dot") > 0;
   const std::string controller_file = vm.count("controller") ? vm["controller"].as<std::string>() : "";
   synthesis::Request request{options, !strategy_format.empty() || want_dot,
-                             vm.count("recheck") > 0 || !controller_file.empty()};
+                             vm.count("recheck") > 0 || !controller_file.empty(), vm.count("fastest") > 0};
   synthesis::Outcome outcome;
   {
     const SolveProgress progress(request.options, !json);
@@ -112,7 +117,9 @@ int run_synth(const po::variables_map& vm) {
   }
   if (outcome.strategy) {
     const ReadableStrategy shown =
-        report::synthesis_strategy(*outcome.solved.graph, g, *outcome.strategy, strategy_format);
+        outcome.fastest && outcome.fastest->winning
+            ? report::fastest_strategy(outcome.strategy_graph(), *outcome.strategy, strategy_format)
+            : report::synthesis_strategy(*outcome.solved.graph, g, *outcome.strategy, strategy_format);
     strategy_output = shown.text;
     omitted = shown.omitted;
   }
@@ -150,6 +157,8 @@ int run_synth(const po::variables_map& vm) {
   // verdict stands, the requested file is missing).
   const bool controller_ok =
       !request.controller || controller_report.status == "passed" || controller_report.status == "none";
+  if (outcome.fastest && outcome.fastest->limit && limit.empty())
+    limit = with_limit_option(outcome.fastest->limit->message, outcome.fastest->limit->kind);
   const int code = !limit.empty()                          ? exit_internal
                    : controller_report.status == "refused" ? exit_bad_input
                    : !controller_ok                        ? exit_internal
@@ -169,7 +178,8 @@ int run_synth(const po::variables_map& vm) {
                               omitted,
                               exactness ? &*exactness : nullptr,
                               !k_given,
-                              raise_k};
+                              raise_k,
+                              outcome.fastest.get()};
   if (json) {
     std::cout << report::synth_json(summary, code);
     return code;
@@ -187,7 +197,7 @@ const CommandRegistrar registrar{Command{
     "synth", "synthesise a controller: Golog program + platform TA + MTL constraints (the main job)",
     "gotiga synth [--program P.golog] [--platform R.xml ...] (one or both) [--constraints C.mtl] "
     "[--goal PRED] [-o GAME.xml] [--controller CTRL.xml] [--recheck] [--strategy text|json|dot] [--dot DIR] "
-    "[--obligations K] [--json]",
+    "[--obligations K] [--fastest] [--json]",
     [](po::options_description& options, po::positional_options_description&) {
       options.add_options()("program", po::value<std::string>(), "the Golog program (.golog)")(
           "platform", po::value<std::vector<std::string>>()->composing(),
@@ -216,6 +226,7 @@ const CommandRegistrar registrar{Command{
           "K: pending obligations (or remembered positions) per window operator such as F[1,2] under G or "
           "O[2,5] (docs/observers.md); needing more is an overflow, which counts as a violation (default: "
           "chosen per constraint by model checking the plant, at most 4)")(
+          "fastest", "among the controllers, one with the least worst-case completion time; print that time")(
           "max-states", po::value<std::size_t>()->default_value(0),
           "stop with exit 3 beyond this many symbolic states (0: no limit)")(
           "max-successors", max_successors_value(), max_successors_help)(

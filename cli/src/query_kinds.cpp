@@ -5,6 +5,7 @@
 #include "gotiga/models/diagnostics.hpp"
 #include "gotiga/report/buchi.hpp"
 #include "gotiga/report/cooperative.hpp"
+#include "gotiga/report/time_optimal.hpp"
 
 namespace gotiga::cli {
 
@@ -12,7 +13,8 @@ namespace lang = models::language;
 namespace game = solver::game;
 
 bool has_own_solver(lang::QueryKind kind) {
-  return lang::is_cooperative_query(kind) || kind == lang::QueryKind::control_buchi;
+  return lang::is_cooperative_query(kind) || kind == lang::QueryKind::control_buchi ||
+         kind == lang::QueryKind::control_time_optimal;
 }
 
 namespace {
@@ -89,6 +91,20 @@ report::QueryAnswer answer_buchi(const lang::CheckedSystem& system, const lang::
 report::QueryAnswer answer_query_kind(const lang::CheckedSystem& system, const lang::CheckedQuery& query,
                                       game::QueryOptions options, const std::string& strategy_format,
                                       bool recheck) {
+  if (query.kind == lang::QueryKind::control_time_optimal) {
+    const auto solved = [&] {
+      const SolveProgress progress(options, true);
+      return game::solve_time_optimal(system, query, options);
+    }();
+    report::QueryAnswer answer = report::time_optimal_answer(query, *solved, strategy_format);
+    if (solved->limit) answer.message = with_limit_option(answer.message, solved->limit->kind);
+    if (recheck) {
+      answer.controller_status = "refused";
+      answer.controller_message =
+          "the controller export and its re-check do not handle time-optimal queries yet";
+    }
+    return answer;
+  }
   if (query.kind == lang::QueryKind::control_buchi)
     return answer_buchi(system, query, std::move(options), strategy_format, recheck);
   return answer_cooperative(system, query, std::move(options), strategy_format, recheck);

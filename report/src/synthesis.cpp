@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "gotiga/models/text.hpp"
+#include "gotiga/report/time_optimal.hpp"
 
 namespace gotiga::report {
 
@@ -56,6 +57,7 @@ std::string synth_json(const SynthReport& report, int exit_code) {
   for (std::size_t i = 0; i < report.written.size(); ++i)
     j << (i ? ", " : "") << models::json_quoted(report.written[i]);
   j << "]";
+  if (report.fastest) j << ",\n  " << completion_time_json(*report.fastest);
   if (const auto& choice = g.obligation_choice(); !choice.constraints.empty()) {
     j << ",\n  \"obligations\": {\"k\": " << choice.largest()
       << ", \"chosen\": " << models::json_quoted(choice.summary_how());
@@ -108,6 +110,7 @@ SynthText synth_text(const SynthReport& report) {
   else
     out << (report.winning ? "Property is satisfied: a controller exists.\n"
                            : "Property is NOT satisfied: no controller can guarantee the objective.\n");
+  if (report.fastest && limit.empty()) out << completion_time_text(*report.fastest);
   if (const synthesis::Exactness* e = report.exactness; e && e->has_slots)
     out << "exactness   " << e->summary() << ": " << e->reason
         << " (obligations per window operator: K = " << e->obligations << ", "

@@ -42,7 +42,12 @@ PlaySummary play_strategy(solver::ZoneGraph& graph, const game::Objective& objec
       summary.preemptions += step.preempted;
       summary.fractional += step.time.den != 1;
     }
-    if (run.outcome == game::RunOutcome::goal_reached) ++summary.goal;
+    if (run.outcome == game::RunOutcome::goal_reached) {
+      ++summary.goal;
+      const game::Rational at = run.steps.empty() ? game::Rational{} : run.steps.back().time;
+      if (!summary.latest_goal || at.num * summary.latest_goal->den > summary.latest_goal->num * at.den)
+        summary.latest_goal = at;
+    }
     if (!run.failed() && run.outcome != game::RunOutcome::goal_reached) ++summary.safe;
     if (run.outcome == game::RunOutcome::safe_deadlock) ++summary.timelocks;
     if (run.failed()) ++summary.objective_failures[game::run_outcome_name(run.outcome)];

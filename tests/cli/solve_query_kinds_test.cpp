@@ -116,9 +116,6 @@ TEST(SolveQueryKinds, UnsupportedKindsAreRefusedByNameAtTheirPosition) {
   TempDir dir;
   const std::string m = dir.write("m.xml", model);
   const std::vector<std::pair<std::string, std::string>> kinds = {
-      {"control_t*(10, 0): A<> P.Goal", "time-optimal queries (control_t*) are not supported yet"},
-      {"control_t*(10): A[ P.A U P.Goal ]", "time-optimal queries (control_t*) are not supported yet"},
-      {"control_t*: A<> P.Goal", "time-optimal queries (control_t*) are not supported yet"},
       {"{P.x, P.A} control: A<> P.Goal",
        "partial-observation queries ({o1, ...} control:) are not supported yet"},
       {"E<> control: A[] P.A", "cooperative safety and Büchi queries"},
@@ -137,6 +134,56 @@ TEST(SolveQueryKinds, UnsupportedKindsAreRefusedByNameAtTheirPosition) {
     // The supported query next to it is still answered.
     EXPECT_NE(r.out.find("Query 1: control: A<> P.Goal\nProperty is"), std::string::npos) << r.out;
   }
+}
+
+// control_t*: the optimal time in the text and in JSON, a bound u too small
+// (not satisfied, said so), the strategy of the bounded game; .q files and
+// embedded queries alike; a malformed one is an error at its position.
+TEST(SolveQueryKinds, TimeOptimalTextAndJson) {
+  TempDir dir;
+  // The controller leaves A from x = 1 (x >= 1); the environment may divert
+  // to C while x <= 1 (x reset), from where Goal needs x > 2: 3, not attained.
+  const std::string m = dir.write(
+      "t.xml",
+      "<nta>\n<declaration></declaration>\n<template>\n<name>P</name>\n<declaration>clock x;</declaration>\n"
+      "<location id=\"a\"><name>A</name></location>\n<location id=\"g\"><name>Goal</name></location>\n"
+      "<location id=\"c\"><name>C</name></location>\n<init ref=\"a\"/>\n"
+      "<transition><source ref=\"a\"/><target ref=\"g\"/><label kind=\"guard\">x&gt;=1</label></transition>\n"
+      "<transition controllable=\"false\"><source ref=\"a\"/><target ref=\"c\"/>"
+      "<label kind=\"guard\">x&lt;=1</label><label kind=\"assignment\">x=0</label></transition>\n"
+      "<transition><source ref=\"c\"/><target ref=\"g\"/><label kind=\"guard\">x&gt;2</label></transition>\n"
+      "</template>\n<system>system P;</system>\n<queries><query><formula>control_t*(10): A[ not P.C U P.Goal "
+      "]"
+      "</formula></query></queries>\n</nta>\n");
+  const std::string q = dir.write("t.q", "control_t*: A<> P.Goal\n\ncontrol_t*(3, 0): A<> P.Goal\n");
+  auto r = run_gotiga("solve " + m + " " + q + " --strategy text");
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(
+      r.out.find("Query 1: control_t*: A<> P.Goal\nProperty is satisfied.\nOptimal time: 3, not attained"),
+      std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("take transition P.C->P.Goal"), std::string::npos) << r.out;
+  EXPECT_NE(
+      r.out.find("Query 2: control_t*(3, 0): A<> P.Goal\nProperty is NOT satisfied.\n(Time-optimal: the "
+                 "controller cannot guarantee q within the bound u = 3"),
+      std::string::npos)
+      << r.out;
+  auto j = run_gotiga("solve " + m + " " + q + " --query 1 --json");
+  EXPECT_EQ(j.exit_code, 0) << j.err;
+  EXPECT_NE(j.out.find("\"kind\": \"control_t*\", \"status\": \"satisfied\""), std::string::npos) << j.out;
+  EXPECT_NE(j.out.find("\"optimal_time\": {\"value\": 3, \"attained\": false}, \"time_bound\": null"),
+            std::string::npos)
+      << j.out;
+  // The embedded query forbids C, and the controller cannot leave A before
+  // x = 1 while the environment may divert up to then: lost within u = 10.
+  auto e = run_gotiga("solve " + m + " --json");
+  EXPECT_EQ(e.exit_code, 1) << e.out << e.err;
+  EXPECT_NE(e.out.find("\"optimal_time\": null, \"time_bound\": 10"), std::string::npos) << e.out;
+  const std::string bad = dir.write("bad.q", "control_t*: A[] P.A\n");
+  auto b = run_gotiga("solve " + m + " " + bad);
+  EXPECT_EQ(b.exit_code, 2) << b.out << b.err;
+  EXPECT_NE(b.err.find(bad + ":1:"), std::string::npos) << b.err;
+  EXPECT_NE(b.err.find("expected A<> q or A[ p U q ] after control_t*:"), std::string::npos) << b.err;
 }
 
 // A state limit stops the cooperative and Büchi solvers like every search:

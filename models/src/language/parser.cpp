@@ -993,8 +993,7 @@ class Parser {
         t.is("maxE") || t.is("minPr") || t.is("maxPr") || t.is("simulation") || t.is("refinement") ||
         t.is("specification") || t.is("consistency") || t.is("implementation"))
       return refuse(q, std::string(t.text));
-    if (t.is("control_t") || t.is("control_t*"))
-      return refuse(q, "control_t*", "time-optimal queries (control_t*) are not supported yet");
+    if (t.is("control_t")) return time_optimal_query(q);
     if (t.is("{"))
       return refuse(
           q, "{ ... } control:", "partial-observation queries ({o1, ...} control:) are not supported yet");
@@ -1075,6 +1074,28 @@ class Parser {
     }
     if (at("E") && (peek(1).is("<>") || peek(1).is("["))) return refuse(q, "control: E<> / E[]");
     fail("expected A<>, A[] or A[ p U q ] / A[ p W q ] after control:");
+  }
+  // control_t*(u, g): A<> q, control_t*(u): ..., control_t*: ..., also with A[ p U q ].
+  void time_optimal_query(QuerySyntax& q) {
+    next();
+    expect("*", "'*' after control_t");
+    if (accept("(")) {
+      q.time_bound = ExprShared(expression());
+      if (accept(",")) q.time_heuristic = ExprShared(expression());
+      expect(")", "')' to close control_t*(u, g)");
+    }
+    expect(":", "':' after control_t*");
+    if (!(at("A") && (peek(1).is("<>") || (peek(1).is("[") && !peek(2).is("]")))))
+      fail("expected A<> q or A[ p U q ] after control_t*: (time-optimal reachability)");
+    control_query(q);
+    if (q.kind == QuerySyntaxKind::control_weak_until)
+      fail("expected A<> q or A[ p U q ] after control_t*: (A[ p W q ] is not a reachability objective)");
+    if (q.kind == QuerySyntaxKind::control_reach) {
+      q.q = std::move(q.p);
+      q.p = nullptr;
+    }
+    if (q.kind == QuerySyntaxKind::control_reach || q.kind == QuerySyntaxKind::control_until)
+      q.kind = QuerySyntaxKind::control_time_optimal;
   }
   // At "( p && A<> q )": the position of that '&&' (or 'and'), else 0.
   std::size_t buchi_conjunction() const {

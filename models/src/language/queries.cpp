@@ -29,6 +29,8 @@ const char* query_kind_name(QueryKind kind) {
       return "E<> control: A[ U ]";
     case QueryKind::control_buchi:
       return "control: A[] A<>";
+    case QueryKind::control_time_optimal:
+      return "control_t*";
     case QueryKind::unsupported:
       return "unsupported";
   }
@@ -38,7 +40,8 @@ const char* query_kind_name(QueryKind kind) {
 bool is_control_query(QueryKind kind) {
   return kind == QueryKind::control_reach || kind == QueryKind::control_safety ||
          kind == QueryKind::control_until || kind == QueryKind::control_weak_until ||
-         kind == QueryKind::control_buchi || is_cooperative_query(kind);
+         kind == QueryKind::control_buchi || kind == QueryKind::control_time_optimal ||
+         is_cooperative_query(kind);
 }
 
 bool is_cooperative_query(QueryKind kind) {
@@ -72,6 +75,8 @@ QueryKind map_kind(QuerySyntaxKind k) {
       return QueryKind::cooperative_until;
     case QuerySyntaxKind::control_buchi:
       return QueryKind::control_buchi;
+    case QuerySyntaxKind::control_time_optimal:
+      return QueryKind::control_time_optimal;
     case QuerySyntaxKind::unsupported:
       return QueryKind::unsupported;
   }
@@ -118,6 +123,13 @@ std::vector<CheckedQuery> check_queries(CheckedSystem& system, const std::vector
     try {
       if (s.p) cq.p = c.compile_constraint(*s.p, scope, m, true);
       if (s.q) cq.q = c.compile_constraint(*s.q, scope, m, true);
+      if (s.time_bound) {
+        cq.time_bound = c.compile_root(*s.time_bound, scope, m);
+        if (!cq.time_bound.constant || *cq.time_bound.constant < 0)
+          c.error(s.time_bound->where,
+                  "expected a constant non-negative integer as the time bound u of control_t*(u, g)");
+      }
+      if (s.time_heuristic) cq.time_heuristic = c.compile_root(*s.time_heuristic, scope, m);
       cq.uses_deadlock = cq.p.has_deadlock || cq.q.has_deadlock;
       if (cq.uses_deadlock && cq.kind != QueryKind::E_reach && cq.kind != QueryKind::A_safety)
         c.error(s.where, "'deadlock' is only allowed in E<> and A[] queries");

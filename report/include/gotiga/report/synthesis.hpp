@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "gotiga/report/controller.hpp"
+#include "gotiga/solver/game/time_optimal.hpp"
 #include "gotiga/synthesis/exactness.hpp"
 #include "gotiga/synthesis/game.hpp"
 
@@ -30,6 +31,7 @@ struct SynthReport {
   const synthesis::Exactness* exactness = nullptr;
   bool obligations_default = true;  // K was not given
   std::string advice;  // JSON: non-empty when the verdict is not final (the text says so as UNDECIDED)
+  const solver::game::SolvedTimeOptimal* fastest = nullptr;  // --fastest: the time-optimal game
 };
 
 std::string synth_json(const SynthReport& report, int exit_code);

@@ -39,6 +39,8 @@ struct PlayRecord {
 struct PlaySummary {
   std::size_t runs = 0, steps = 0, positions = 0, failed_runs = 0;
   std::size_t goal = 0, safe = 0;
+  // The latest instant at which a run reached the goal (none: no run did).
+  std::optional<solver::game::Rational> latest_goal;
   // How varied the environment was: its moves, ties, steps at fractional instants.
   std::size_t environment_moves = 0, preemptions = 0, fractional = 0;
   std::map<std::string, std::size_t> objective_failures;  // by outcome

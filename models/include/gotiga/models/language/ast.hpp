@@ -330,6 +330,7 @@ enum class QuerySyntaxKind {
   cooperative_reach,  // E<> control: A<> q
   cooperative_until,  // E<> control: A[ p U q ]
   control_buchi,      // control: A[] A<> q (p null), control: A[] (p && A<> q)
+  control_time_optimal,  // control_t*(u,g): A<> q (p null) or A[ p U q ]
   unsupported,
 };
 
@@ -339,6 +340,8 @@ struct QuerySyntax {
   ExprShared q;
   std::string refused_kind;  // kind == unsupported: the name of the query kind ("simulate", "Pr", ...)
   std::string refusal;       // kind == unsupported: the whole message, if more than "... is not supported"
+  ExprShared time_bound;      // control_t*(u, g): u (null if absent)
+  ExprShared time_heuristic;  // control_t*(u, g): g (null if absent)
   SourceLocation where;
 };
 

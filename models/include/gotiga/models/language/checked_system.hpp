@@ -256,6 +256,7 @@ enum class QueryKind {
   cooperative_reach,   // E<> control: A<> p (the environment helps)
   cooperative_until,   // E<> control: A[ p U q ]
   control_buchi,       // control: A[] A<> q, control: A[] (p && A<> q): p always, q infinitely often
+  control_time_optimal,  // control_t*(u,g): A<> q / A[ p U q ]: the least time to force q
   unsupported,         // parsed far enough to be named (see CheckedQuery::refusal)
 };
 
@@ -274,6 +275,10 @@ struct CheckedQuery {
   QueryKind kind = QueryKind::unsupported;
   Constraint p;  // E<>/A[]/E[]/A<>: the predicate; leads_to/until: the left side
   Constraint q;  // leads_to / until: the right side
+  // control_time_optimal: control_t*(u, g) (p is true for A<> q). u is a
+  // constant (invalid when absent); g is type-checked only (docs/semantics.md).
+  Expression time_bound;
+  Expression time_heuristic;
   bool uses_deadlock = false;
   std::string refusal;  // kind == unsupported: "query kind 'simulate' is not supported"
   SourceLocation where;
