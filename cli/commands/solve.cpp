@@ -61,11 +61,12 @@ int run_solve(const po::variables_map& vm) {
   for (const auto* q : selected) {
     spdlog::info("query {}: {}", q->index + 1, models::one_line(q->formula));
     if (strategy_format == "dot" && report::has_own_solver(q->kind))
-      throw models::InputError(
-          q->where, std::string("--strategy dot is not available for ") +
-                        (q->kind == lang::QueryKind::control_buchi ? "Büchi queries"
-                                                                   : "cooperative queries (E<> control:)") +
-                        "; use text or json");
+      throw models::InputError(q->where, std::string("--strategy dot is not available for ") +
+                                             (q->kind == lang::QueryKind::control_buchi ? "Büchi queries"
+                                              : q->kind == lang::QueryKind::control_time_optimal
+                                                  ? "time-optimal queries (control_t*)"
+                                                  : "cooperative queries (E<> control:)") +
+                                             "; use text or json");
     Answer answer = [&] {
       const ProgressOnStderr progress(request.options.solver.progress);
       return report::answer_query(model->system, *q, request);

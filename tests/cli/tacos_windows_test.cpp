@@ -41,7 +41,9 @@ void expect_verdict(const std::string& problem, const std::string& constraints, 
                       constraints + "' --recheck");
   EXPECT_EQ(r.exit_code, exit_code) << r.out << r.err;
   EXPECT_NE(r.out.find("exactness   exact"), std::string::npos) << r.out;
-  if (exit_code == 0) EXPECT_NE(r.out.find("Re-verification: passed"), std::string::npos) << r.out;
+  if (exit_code == 0) {
+    EXPECT_NE(r.out.find("Re-verification: passed"), std::string::npos) << r.out;
+  }
 }
 
 }  // namespace
