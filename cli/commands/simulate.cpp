@@ -15,7 +15,9 @@
 #include "gotiga/cli/model_input.hpp"
 #include "gotiga/cli/progress.hpp"
 #include "gotiga/cli/synthesis_input.hpp"
+#include "gotiga/models/file_io.hpp"
 #include "gotiga/report/simulation.hpp"
+#include "gotiga/report/timeline.hpp"
 #include "gotiga/solver/game/solve_query.hpp"
 #include "gotiga/synthesis/simulation.hpp"
 
@@ -24,6 +26,17 @@ namespace {
 
 namespace lang = models::language;
 namespace game = solver::game;
+
+// --timeline: the kept run drawn (report/timeline.hpp), written atomically.
+void write_timeline(const std::string& path, bool html, const report::SimulationContext& context,
+                    std::size_t index, const game::PlayedRun& run, const synthesis::RunCheck* check) {
+  const report::Timeline timeline =
+      report::run_timeline(context.graph, run, context.game, check,
+                           "gotiga simulate: run " + std::to_string(index + 1) + " (seed " +
+                               std::to_string(context.options.seed) + ")");
+  models::write_file_atomically(path,
+                                html ? report::timeline_html(timeline) : report::timeline_svg(timeline));
+}
 
 int simulate(const po::variables_map& vm) {
   const long runs = vm["runs"].as<long>();
@@ -49,6 +62,21 @@ int simulate(const po::variables_map& vm) {
   if (!synthesis_inputs_given && !vm.count("model"))
     throw models::InputError({}, "nothing to simulate: give MODEL.xml or --program/--platform/--constraints");
 
+  const std::string timeline = vm.count("timeline") ? vm["timeline"].as<std::string>() : "";
+  const bool timeline_html = timeline.ends_with(".html");
+  if (!timeline.empty() && !timeline_html && !timeline.ends_with(".svg"))
+    throw models::InputError({}, "--timeline writes FILE.svg or FILE.html, not '" + timeline + "'");
+  if (!timeline.empty() && !options.keep_run) options.keep_run = 1;
+  exporters::FileRoles files;
+  std::optional<synthesis::Inputs> inputs;
+  if (synthesis_inputs_given)
+    add_synthesis_inputs(files, inputs.emplace(synthesis_inputs(vm)));
+  else
+    add_model_input(files, "MODEL", vm["model"].as<std::string>(), "QUERIES",
+                    vm.count("queries") ? vm["queries"].as<std::string>() : "");
+  if (!timeline.empty()) files.output("--timeline", timeline);
+  files.check();
+
   // The game: a synthesis game or a query of a TIGA model.
   std::optional<synthesis::Game> synth;
   std::unique_ptr<CheckedModel> model;
@@ -56,7 +84,7 @@ int simulate(const po::variables_map& vm) {
   const lang::CheckedQuery* query = nullptr;
   std::optional<synthesis::RunChecker> checker;
   if (synthesis_inputs_given) {
-    synth.emplace(build_game_reporting(synthesis_inputs(vm)));
+    synth.emplace(build_game_reporting(*inputs));
     checker.emplace(*synth);  // compiles into the system: before the zone graph
     system = &synth->system();
     query = &synth->objective();
@@ -89,19 +117,27 @@ int simulate(const po::variables_map& vm) {
       *solved.graph, *query,         synth ? &*synth : nullptr, run_checker,
       options,       solved.seconds, vm.count("all-steps") > 0};
   if (!solved.result.winning) {
-    const synthesis::CounterPlaySummary summary = synthesis::play_counter_strategy(
+    synthesis::CounterPlaySummary summary = synthesis::play_counter_strategy(
         *solved.graph, solved.objective, solved.result, run_checker, options);
     const int code = summary.refuted == 0 ? exit_not_satisfied : exit_internal;
+    if (!timeline.empty() && summary.kept)
+      write_timeline(timeline, timeline_html, context, summary.kept->index, summary.kept->play.run,
+                     summary.kept->check ? &summary.kept->check->run : nullptr);
+    if (!vm.count("show")) summary.kept.reset();  // drawn, not printed
     std::cout << (json ? report::counter_play_summary_json(context, summary, code)
                        : report::counter_play_summary_text(context, summary));
     return code;
   }
   spdlog::info("solved in {:.3f} s ({} symbolic states); playing {} runs", solved.seconds,
                solved.result.states, runs);
-  const synthesis::PlaySummary summary =
+  synthesis::PlaySummary summary =
       synthesis::play_strategy(*solved.graph, solved.objective, solved.result, run_checker, options);
   spdlog::info("simulated in {:.3f} s", summary.seconds);
   const int code = summary.failed_runs == 0 ? exit_success : exit_not_satisfied;
+  if (!timeline.empty() && summary.kept)
+    write_timeline(timeline, timeline_html, context, summary.kept->index, summary.kept->run,
+                   summary.kept->check ? &*summary.kept->check : nullptr);
+  if (!vm.count("show")) summary.kept.reset();  // drawn, not printed
   std::cout << (json ? report::play_summary_json(context, summary, code)
                      : report::play_summary_text(context, summary));
   return code;
@@ -112,7 +148,7 @@ const CommandRegistrar registrar{Command{
     "play the synthesised strategy against a random environment and check every run (objective, MTL, Golog)",
     "gotiga simulate (MODEL.xml [--query N] | [--program P.golog] [--platform R.xml ...] (one or both) "
     "[--constraints C.mtl] [--goal PRED]) [--runs N] [--seed S] [--max-steps K] [--show K [--all-steps]] "
-    "[--json]",
+    "[--timeline RUN.svg|RUN.html] [--json]",
     [](po::options_description& options, po::positional_options_description& positional) {
       options.add_options()("model", po::value<std::string>(), "a UPPAAL-TIGA model with a control: query")(
           "queries", po::value<std::string>(), "a .q query file for MODEL (replaces embedded queries)")(
@@ -129,7 +165,9 @@ const CommandRegistrar registrar{Command{
           "max-successors", max_successors_value(), max_successors_help)("show", po::value<long>(),
                                                                          "also print run number K (from 1)")(
           "all-steps", "with --show: every step, the observers' zero-time bookkeeping included")(
-          "json", "print the summary as JSON on stdout");
+          "timeline", po::value<std::string>(),
+          "draw one run (run K of --show, else the first) as a timeline: FILE.svg, or FILE.html with the SVG "
+          "inline (written atomically)")("json", "print the summary as JSON on stdout");
       positional.add("model", 1).add("queries", 1);
     },
     simulate}};

@@ -41,9 +41,7 @@ using report::ReadableStrategy;
 // each other.
 void check_files(const po::variables_map& vm, const synthesis::Inputs& in, exporters::Profile profile) {
   exporters::FileRoles files;
-  if (!in.program_file.empty()) files.input("--program", in.program_file);
-  for (const auto& p : in.platform_files) files.input("--platform", p);
-  if (!in.constraints_file.empty()) files.input("--constraints", in.constraints_file);
+  add_synthesis_inputs(files, in);
   if (vm.count("output")) files.xml_output("-o", vm["output"].as<std::string>(), profile);
   if (vm.count("controller")) files.xml_output("--controller", vm["controller"].as<std::string>(), profile);
   if (vm.count("dot"))

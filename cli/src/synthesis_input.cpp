@@ -32,6 +32,12 @@ synthesis::Inputs synthesis_inputs(const po::variables_map& vm) {
   return in;
 }
 
+void add_synthesis_inputs(exporters::FileRoles& files, const synthesis::Inputs& in) {
+  if (!in.program_file.empty()) files.input("--program", in.program_file);
+  for (const auto& p : in.platform_files) files.input("--platform", p);
+  if (!in.constraints_file.empty()) files.input("--constraints", in.constraints_file);
+}
+
 synthesis::Game build_game_reporting(const synthesis::Inputs& inputs) {
   models::Diagnostics diagnostics;
   try {

@@ -5,12 +5,16 @@
 // printed.
 
 #include "gotiga/cli/command.hpp"
+#include "gotiga/exporters/file_roles.hpp"
 #include "gotiga/synthesis/game.hpp"
 
 namespace gotiga::cli {
 
 // Throws models::InputError naming the options if they cannot describe a game.
 synthesis::Inputs synthesis_inputs(const po::variables_map& vm);
+
+// The files `inputs` reads, named by their options.
+void add_synthesis_inputs(exporters::FileRoles& files, const synthesis::Inputs& inputs);
 
 // synthesis::build_game, its warnings (and errors, before rethrowing) printed.
 synthesis::Game build_game_reporting(const synthesis::Inputs& inputs);
