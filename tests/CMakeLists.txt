@@ -31,5 +31,7 @@ gotiga_test_suite(mtl2ta LIBS gotiga::test_observer_runner gotiga::mtl2ta gotiga
 gotiga_test_suite(solver LIBS gotiga::solver gotiga::report gotiga::importers gotiga::exporters gotiga::models PkgConfig::LIBXML2)
 gotiga_test_suite(synthesis LIBS gotiga::synthesis gotiga::solver gotiga::mtl2ta gotiga::models)
 gotiga_test_suite(cli LIBS gotiga::cli gotiga::solver gotiga::mtl2ta gotiga::models pugixml::pugixml)
+# Every command shown in the docs, run as shown (tests/docs/).
+gotiga_test_suite(docs)
 # The solver's own passed list (solver/src/semantics/subsumption_store.hpp) is tested directly.
 target_include_directories(test_solver PRIVATE ${CMAKE_SOURCE_DIR}/solver/src)

@@ -75,7 +75,7 @@ int run_mtl(const po::variables_map& vm) {
 }
 
 const CommandRegistrar registrar{Command{
-    "mtl", "compile MTL constraints into deterministic observer automata (UPPAAL XML)",
+    "mtl", "compile MTL constraints into observer automata and show them (-o writes them as UPPAAL XML)",
     "gotiga mtl CONSTRAINTS.mtl [--program P.golog] [--platform R.xml] [-o OBSERVERS.xml] [--profile P] "
     "[--dot D.dot] [--json]",
     [](po::options_description& options, po::positional_options_description& positional) {

@@ -412,9 +412,28 @@ class Parser {
     return s;
   }
 
+  // The seed paper writes a nondeterministic branch `a | b` and interleaving
+  // `a || b` between statements; this dialect (golog++) writes blocks.
+  [[noreturn]] void fail_paper_operator() const {
+    if (is_punct("|", 1))
+      throw SyntaxError{
+          peek().where,
+          "`||` between statements is not supported: interleaving is written `concurrent { a(..); "
+          "b(..); }`"};
+    throw SyntaxError{
+        peek().where,
+        "`|` between statements is not supported: a nondeterministic branch is written `choose { "
+        "a(..); b(..); }` (`|` is the `or` of formulas)"};
+  }
+  void end_statement(const std::string& after) {
+    if (is_punct("|")) fail_paper_operator();
+    expect_punct(";", after);
+  }
+
   StmtPtr statement() {
     DepthGuard guard(*this);
     const Token& t = peek();
+    if (is_punct("|")) fail_paper_operator();
     if (t.kind == TokenKind::punctuation && t.text == "{") return block_of(StmtKind::sequence, t.where);
     if (t.kind != TokenKind::word) fail("a statement");
     Loc where = t.where;
@@ -503,7 +522,7 @@ class Parser {
       expect_punct("(", "after `test`");
       s->condition = formula();
       expect_punct(")", "to close `test(...)`");
-      expect_punct(";", "after `test(...)`");
+      end_statement("after `test(...)`");
       return s;
     }
     if ((w == "start" || w == "end") && is_punct("(", 1)) {
@@ -515,7 +534,7 @@ class Parser {
       s->callee = name("an action name");
       s->args = call_args("the action's arguments");
       expect_punct(")", "to close `" + w + "(...)`");
-      expect_punct(";", "after `" + w + "(...)`");
+      end_statement("after `" + w + "(...)`");
       return s;
     }
     if (w == "else") throw SyntaxError{where, "`else` without `if`"};
@@ -530,7 +549,7 @@ class Parser {
       throw SyntaxError{peek().where, "assignments `" + w +
                                           "(..) = ...;` are not supported in programs: fluents change "
                                           "only through action effects"};
-    expect_punct(";", "after the call `" + w + "(...)`");
+    end_statement("after the call `" + w + "(...)`");
     return s;
   }
 

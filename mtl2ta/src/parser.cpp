@@ -7,9 +7,7 @@
 #include <set>
 
 #include "gotiga/models/file_io.hpp"
-
 #include "gotiga/models/limits.hpp"
-
 #include "gotiga/models/nesting.hpp"
 
 namespace gotiga::mtl2ta {
@@ -76,6 +74,11 @@ class Lexer {
         advance();
       } else {
         t.kind = Tok::punct;
+        // The seed paper's (and many textbooks') arrows, which this syntax spells differently.
+        if (text_.substr(pos_, 3) == "<=>")
+          throw models::InputError(t.where, "`<=>` is not an operator here: write `<->` for equivalence");
+        if (text_.substr(pos_, 2) == "=>")
+          throw models::InputError(t.where, "`=>` is not an operator here: write `->` for implication");
         static const char* multi[] = {"<->", "->", "<=", ">=", "&&", "||", "!="};
         bool matched = false;
         for (const char* m : multi) {

@@ -134,5 +134,43 @@ TEST(GologParser, DeepNestingIsAnErrorNotACrash) {
   EXPECT_NE(first_error(formula).find("nesting is too deep"), std::string::npos);
 }
 
+// The seed paper writes a nondeterministic branch `a | b` and interleaving
+// `a || b` between statements; the error at the operator says how this
+// dialect writes them.
+const std::string header = "action a() { }\naction b() { }\n";
+
+TEST(GologPaperSyntax, BranchingWithABarSaysToWriteChoose) {
+  for (const char* body : {"  start(a()) | start(b());", "  a() | b();", "  { a(); } | { b(); }",
+                           "  a(); | b();", "  test(true) | b();"}) {
+    SCOPED_TRACE(body);
+    const std::string e = first_error(header + "procedure main() {\n" + std::string(body) + "\n}\n");
+    EXPECT_EQ(e.rfind("p.golog:4:", 0), 0u) << e;
+    EXPECT_NE(e.find("`|` between statements is not supported: a nondeterministic branch is written "
+                     "`choose { a(..); b(..); }`"),
+              std::string::npos)
+        << e;
+  }
+  // The column is the bar's.
+  EXPECT_EQ(first_error(header + "procedure main() {\n  a() | b();\n}\n").rfind("p.golog:4:7: error: ", 0),
+            0u);
+}
+
+TEST(GologPaperSyntax, InterleavingWithTwoBarsSaysToWriteConcurrent) {
+  const std::string e = first_error(header + "procedure main() {\n  a() || b();\n}\n");
+  EXPECT_EQ(e.rfind("p.golog:4:7: error: `||` between statements is not supported: interleaving is written "
+                    "`concurrent { a(..); b(..); }`",
+                    0),
+            0u)
+      << e;
+}
+
+TEST(GologPaperSyntax, ABarInAFormulaIsStillOr) {
+  models::Diagnostics d;
+  parse(header +
+            "bool fluent F() { initially: () = true; }\nprocedure main() {\n  test(F() | F());\n  a();\n}\n",
+        "p.golog", d);
+  EXPECT_FALSE(d.has_errors());
+}
+
 }  // namespace
 }  // namespace gotiga::golog

@@ -118,5 +118,21 @@ TEST(MtlHostile, TheObserverRunnerChecksItsArithmetic) {
   EXPECT_TRUE(run("x * 0 == 1", 3));
 }
 
+// The seed paper's (and many textbooks') arrows `=>` and `<=>`: an error at
+// the arrow saying to write `->` or `<->`.
+TEST(MtlPaperSyntax, DoubleArrowImplicationSaysToWriteASingleArrow) {
+  EXPECT_EQ(first_error("c: G (p\n  => F[0,3] q)\n"),
+            "c.mtl:2:3: error: `=>` is not an operator here: write `->` for implication");
+}
+
+TEST(MtlPaperSyntax, DoubleArrowEquivalenceSaysToWriteLeftRightArrow) {
+  EXPECT_EQ(first_error("c: G (p <=> q)\n"),
+            "c.mtl:1:9: error: `<=>` is not an operator here: write `<->` for equivalence");
+}
+
+TEST(MtlPaperSyntax, TheArrowsOfThisSyntaxStillParse) {
+  EXPECT_EQ(first_error("c: G (p -> F[0,3] q)\nd: G (p <-> q)\n"), "");
+}
+
 }  // namespace
 }  // namespace gotiga::mtl2ta
