@@ -9,6 +9,7 @@ QueryOutcome verify_query(const models::language::CheckedSystem& system,
                           const models::language::CheckedQuery& query, const solver::CheckOptions& options) {
   QueryOutcome o;
   o.query = &query;
+  o.system = &system;
   try {
     const std::clock_t cpu_start = std::clock();
     o.result = solver::check_query(system, query, options);

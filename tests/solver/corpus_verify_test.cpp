@@ -122,8 +122,10 @@ TEST(CorpusVerify, BridgeAllSafeIsReachable) {
   // The witness for "all four safe" has a concrete run within the 60 minutes.
   const auto r = check(*m, 6);
   ASSERT_TRUE(r.trace);
-  EXPECT_FALSE(r.trace->concrete.empty()) << r.trace->concrete_note;
-  EXPECT_NE(r.trace->concrete.back().state.find("Viking4.safe"), std::string::npos);
+  EXPECT_FALSE(r.trace->concrete.empty()) << "concrete run: " << static_cast<int>(r.trace->concrete_run);
+  const solver::TraceState& last = r.trace->concrete.back().state;
+  EXPECT_NE(m->system.describe_discrete(last.locations, last.variables).find("Viking4.safe"),
+            std::string::npos);
 }
 
 TEST(CorpusVerify, SchedulingFrameworkIsRefusedForStopwatches) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "gotiga/report/verification.hpp"
 #include "gotiga/solver/semantics/zone_graph.hpp"
 #include "solver_test_support.hpp"
 
@@ -181,12 +182,48 @@ TEST(Semantics, TracesHaveConcreteDelays) {
     const auto r = check(*m, k);
     ASSERT_TRUE(r.trace);
     EXPECT_EQ(r.trace->symbolic.size(), 3u);
-    ASSERT_EQ(r.trace->concrete.size(), 3u) << r.trace->concrete_note;
-    EXPECT_NE(r.trace->concrete[0].transition.find("P.A -> P.B"), std::string::npos);
-    EXPECT_NE(r.trace->concrete[1].transition.find("P.B -> P.C"), std::string::npos);
-    EXPECT_EQ(r.trace->concrete[0].delay, "3/2");  // strictly after 1, before 2 (needed by the next guard)
+    ASSERT_EQ(r.trace->concrete.size(), 3u) << "concrete run: " << static_cast<int>(r.trace->concrete_run);
+    EXPECT_EQ(r.trace->concrete_run, solver::ConcreteRun::given);
+    // The run's transitions are edges of P: A -> B (edge 0), then B -> C (edge 1).
+    ASSERT_EQ(r.trace->concrete[0].transition.size(), 1u);
+    EXPECT_EQ(r.trace->concrete[0].transition[0].edge, 0);
+    ASSERT_EQ(r.trace->concrete[1].transition.size(), 1u);
+    EXPECT_EQ(r.trace->concrete[1].transition[0].edge, 1);
+    EXPECT_TRUE(r.trace->concrete[2].transition.empty());  // the final delay
+    // Strictly after 1, before 2 (needed by the next guard).
+    EXPECT_EQ(r.trace->concrete[0].delay.numerator, 3);
+    EXPECT_EQ(r.trace->concrete[0].delay.denominator, 2);
+    EXPECT_EQ(r.trace->symbolic[2].state.locations, std::vector<std::int32_t>{2});  // P.C
   }
-  EXPECT_EQ(check(*m, 0).trace->concrete.back().clocks.front().second, "2");
+  const auto last_clock = check(*m, 0).trace->concrete.back().clocks.front();
+  EXPECT_EQ(last_clock.numerator, 2);
+  EXPECT_EQ(last_clock.denominator, 1);
+}
+
+// The checker returns a trace as data; report/ renders it against the system.
+TEST(Semantics, TracesRenderedAsText) {
+  Tmpl p{"P", "clock x;", {{"A"}, {"B"}, {"C", "x <= 3"}}, {{"A", "B", "x > 1"}, {"B", "C", "x < 2"}}};
+  auto m = load_model("", {p}, "system P;", {"E<> P.C and P.x >= 2", "E[] P.A"});
+  report::QueryOutcome reached = report::verify_query(m->system, m->queries[0], {});
+  const std::string text = report::outcome_text(reached, true);
+  EXPECT_NE(text.find("Diagnostic trace (witness), symbolic:\n    State 0: (P.A)\n      zone: "),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("    --> P.A -> P.B { x > 1 }\n    State 1: (P.B)"), std::string::npos) << text;
+  EXPECT_NE(text.find("    delay 3/2, then P.A -> P.B { x > 1 }\n      -> (P.B) P.x=3/2"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("-> (end) (P.C) P.x=2"), std::string::npos) << text;
+  const std::string json = report::outcome_json(reached);
+  EXPECT_NE(json.find("{\"delay\": \"3/2\", \"transition\": \"P.A -> P.B { x > 1 }\", \"state\": \"(P.B)\", "
+                      "\"clocks\": {\"P.x\": \"3/2\"}}"),
+            std::string::npos)
+      << json;
+  // E[]: a maximal path, with why it ends, and no concrete run.
+  const std::string always = report::outcome_text(report::verify_query(m->system, m->queries[1], {}), true);
+  EXPECT_NE(always.find("path ends: time diverges while the predicate holds"), std::string::npos) << always;
+  EXPECT_NE(always.find("Concrete run: concrete runs are given for E<> and A[] traces only"),
+            std::string::npos)
+      << always;
 }
 
 TEST(Semantics, ControlQueriesAndPrioritiesAreRefusedByName) {

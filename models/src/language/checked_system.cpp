@@ -1,6 +1,9 @@
 // CheckedSystem helpers: initial state, summary, descriptions.
 #include "gotiga/models/language/checked_system.hpp"
 
+#include <algorithm>
+#include <sstream>
+
 #include "language/compiler.hpp"
 
 namespace gotiga::models::language {
@@ -80,6 +83,46 @@ std::string CheckedSystem::describe_state(const std::vector<std::int32_t>& state
     s += variables[i].name + "=" + std::to_string(state[i]);
   }
   return s;
+}
+
+std::string CheckedSystem::describe_discrete(const std::vector<std::int32_t>& locations,
+                                             const std::vector<std::int32_t>& state) const {
+  std::string s = "(";
+  s += describe_locations(locations);
+  s += ")";
+  if (!state.empty()) {
+    s += " ";
+    s += describe_state(state);
+  }
+  return s;
+}
+
+std::string CheckedSystem::describe_edge(std::int32_t process, std::int32_t edge_index,
+                                         const std::vector<std::int32_t>& bindings) const {
+  const auto& proc = processes[static_cast<std::size_t>(process)];
+  const auto& edge = proc.edges[static_cast<std::size_t>(edge_index)];
+  std::ostringstream out;
+  out << proc.name << "." << proc.locations[static_cast<std::size_t>(edge.source)].name << " -> " << proc.name
+      << "." << proc.locations[static_cast<std::size_t>(edge.target)].name << " {";
+  std::vector<std::string> parts;
+  if (edge.document) {
+    if (!edge.document->select.empty()) parts.push_back(edge.document->select.text);
+    if (!edge.document->guard.empty()) parts.push_back(edge.document->guard.text);
+    if (!edge.document->synchronisation.empty()) parts.push_back(edge.document->synchronisation.text);
+    if (!edge.document->assignment.empty()) parts.push_back(edge.document->assignment.text);
+  }
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    std::string p = parts[k];
+    std::replace(p.begin(), p.end(), '\n', ' ');
+    std::replace(p.begin(), p.end(), '\r', ' ');
+    out << (k ? "; " : " ") << p;
+  }
+  out << (parts.empty() ? "}" : " }");
+  for (std::size_t k = 0; k < edge.selections.size(); ++k)
+    out << (k ? ", " : " [") << edge.selections[k].name << "="
+        << bindings[static_cast<std::size_t>(edge.selections[k].binding)]
+        << (k + 1 == edge.selections.size() ? "]" : "");
+  return out.str();
 }
 
 std::vector<SourceLocation> strict_invariants(const CheckedSystem& system) {

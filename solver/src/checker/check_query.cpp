@@ -22,6 +22,26 @@ void refuse(const lang::CheckedQuery& q, const std::string& why) {
 
 }  // namespace
 
+const char* trace_kind_name(TraceKind kind) {
+  return kind == TraceKind::witness ? "witness" : "counterexample";
+}
+
+const char* path_ending_text(PathEnding ending) {
+  switch (ending) {
+    case PathEnding::none:
+      break;
+    case PathEnding::loop:
+      return "infinite: the path returns to a state on it (loop)";
+    case PathEnding::time_divergence:
+      return "time diverges while the predicate holds";
+    case PathEnding::deadlock:
+      return "deadlock: no transition is enabled and time cannot pass";
+    case PathEnding::invariant_deadlock:
+      return "deadlock: no transition is enabled and the invariant stops time";
+  }
+  return "";
+}
+
 CheckResult check_query(const lang::CheckedSystem& system, const lang::CheckedQuery& query,
                         const CheckOptions& options) {
   using K = lang::QueryKind;
@@ -69,7 +89,8 @@ CheckResult check_query(const lang::CheckedSystem& system, const lang::CheckedQu
         result.verdict = (r.found != safety) ? Verdict::satisfied : Verdict::not_satisfied;
         if (r.found && options.want_trace) {
           Trace t;
-          t.kind = safety ? "counterexample" : "witness";
+          t.kind = safety ? TraceKind::counterexample : TraceKind::witness;
+          t.clock_names = graph.clock_names();
           t.symbolic = detail::symbolic_trace(graph, r.path);
           detail::concrete_trace(graph, r.path, *r.goal, t);
           result.trace = std::move(t);
@@ -86,11 +107,11 @@ CheckResult check_query(const lang::CheckedSystem& system, const lang::CheckedQu
         result.verdict = (found != eventually) ? Verdict::satisfied : Verdict::not_satisfied;
         if (found && options.want_trace) {
           Trace t;
-          t.kind = eventually ? "counterexample" : "witness";
+          t.kind = eventually ? TraceKind::counterexample : TraceKind::witness;
+          t.clock_names = graph.clock_names();
           t.symbolic = detail::symbolic_trace(graph, search.path());
           t.loop_start = search.loop_start();
           t.ending = search.ending();
-          t.concrete_note = "concrete runs are given for E<> and A[] traces only";
           result.trace = std::move(t);
         }
         break;
@@ -101,7 +122,7 @@ CheckResult check_query(const lang::CheckedSystem& system, const lang::CheckedQu
         detail::MaximalPathSearch search(graph, query.q, true, options, monitor);
         std::vector<detail::PathStep> tail;
         std::int64_t loop = -1;
-        std::string ending;
+        PathEnding ending = PathEnding::none;
         auto goal = [&](DiscreteId d, const DBM& zone) {
           Federation start = graph.evaluate(query.p, d, false, &zone);
           start.intersect(zone);
@@ -122,15 +143,15 @@ CheckResult check_query(const lang::CheckedSystem& system, const lang::CheckedQu
         result.verdict = r.found ? Verdict::not_satisfied : Verdict::satisfied;
         if (r.found && options.want_trace) {
           Trace t;
-          t.kind = "counterexample";
+          t.kind = TraceKind::counterexample;
+          t.clock_names = graph.clock_names();
           t.symbolic = detail::symbolic_trace(graph, r.path);
           // The maximal path avoiding q starts inside the last reached state.
           auto rest = detail::symbolic_trace(graph, tail);
-          if (!rest.empty()) rest.front().transition = "(the p-states of the previous state, then)";
+          if (!rest.empty()) rest.front().from_previous_p_states = true;
           t.loop_start = loop >= 0 ? static_cast<std::int64_t>(t.symbolic.size()) + loop : -1;
           t.symbolic.insert(t.symbolic.end(), rest.begin(), rest.end());
           t.ending = ending;
-          t.concrete_note = "concrete runs are given for E<> and A[] traces only";
           result.trace = std::move(t);
         }
         break;

@@ -83,23 +83,23 @@ struct MaximalPathSearch::Impl {
     return out;
   }
 
-  // Why a restricted state ends a maximal path, or empty.
-  std::string terminal(DiscreteId d, const DBM& zone) {
+  // Why a restricted state ends a maximal path, or none.
+  PathEnding terminal(DiscreteId d, const DBM& zone) {
     Federation real(zone);
     real.intersect(allowed(d));
-    if (real.is_empty()) return {};
+    if (real.is_empty()) return PathEnding::none;
     const bool delay = graph.delay_allowed(d);
     if (delay) {
       for (const DBM& z : real) {
         bool unbounded = true;
         for (std::uint32_t k = 1; k < z.dimension() && unbounded; ++k) unbounded = z.at(k, 0).is_infinite();
-        if (unbounded) return "time diverges while the predicate holds";
+        if (unbounded) return PathEnding::time_divergence;
       }
     }
     Federation dead(graph.dimension());
     for (const DBM& z : real) dead.add(graph.deadlocked(d, z));
-    if (dead.is_empty()) return {};
-    if (!delay) return "deadlock: no transition is enabled and time cannot pass";
+    if (dead.is_empty()) return PathEnding::none;
+    if (!delay) return PathEnding::deadlock;
     // Deadlocked points that cannot delay any further: at a weak upper bound of the invariant.
     const DBM& inv = graph.invariant(d);
     for (std::uint32_t k = 1; k < inv.dimension(); ++k) {
@@ -107,9 +107,9 @@ struct MaximalPathSearch::Impl {
       if (b.is_infinite() || b.is_strict()) continue;
       Federation at = dead;
       at.constrain(0, k, zones::Bound::weak(-b.constant()));
-      if (!at.is_empty()) return "deadlock: no transition is enabled and the invariant stops time";
+      if (!at.is_empty()) return PathEnding::invariant_deadlock;
     }
-    return {};
+    return PathEnding::none;
   }
 
   // Restricted successors of a restricted state.
@@ -148,7 +148,7 @@ bool MaximalPathSearch::search(DiscreteId start, const Federation& entry) {
   Impl& m = *impl_;
   path_.clear();
   loop_start_ = -1;
-  ending_.clear();
+  ending_ = PathEnding::none;
   const std::size_t zone_bytes = sizeof(Impl::Node) + 4u * m.graph.dimension() * m.graph.dimension();
   std::vector<Impl::Frame> stack;
 
@@ -168,7 +168,7 @@ bool MaximalPathSearch::search(DiscreteId start, const Federation& entry) {
         if (stack[s].node == k) {
           witness(static_cast<std::int64_t>(s));
           path_.push_back({d, std::move(zone), transition});
-          ending_ = "infinite: the path returns to a state on it (loop)";
+          ending_ = PathEnding::loop;
           return 1;
         }
     }
@@ -181,8 +181,8 @@ bool MaximalPathSearch::search(DiscreteId start, const Federation& entry) {
     m.monitor.tick(m.explored, stack.size(), m.nodes.size(),
                    m.nodes.size() * zone_bytes + m.graph.memory_bytes());
     stack.push_back({index, {}, 0});
-    std::string why = m.terminal(d, zone);
-    if (!why.empty()) {
+    const PathEnding why = m.terminal(d, zone);
+    if (why != PathEnding::none) {
       witness(-1);
       ending_ = why;
       return 1;

@@ -39,7 +39,7 @@ class MaximalPathSearch {
   bool search(DiscreteId d, const zones::Federation& entry);
   const std::vector<PathStep>& path() const { return path_; }
   std::int64_t loop_start() const { return loop_start_; }
-  const std::string& ending() const { return ending_; }
+  PathEnding ending() const { return ending_; }
   CheckStatistics statistics() const;
 
  private:
@@ -47,7 +47,7 @@ class MaximalPathSearch {
   Impl* impl_;
   std::vector<PathStep> path_;
   std::int64_t loop_start_ = -1;
-  std::string ending_;
+  PathEnding ending_ = PathEnding::none;
 };
 
 }  // namespace gotiga::solver::detail

@@ -11,15 +11,25 @@ using zones::Bound;
 using zones::DBM;
 using zones::Federation;
 
+namespace {
+
+TraceState trace_state(const ZoneGraph& graph, DiscreteId state) {
+  const auto locations = graph.store().locations(state);
+  const auto variables = graph.store().variables(state);
+  return {{locations.begin(), locations.end()}, {variables.begin(), variables.end()}};
+}
+
+const std::vector<EdgeInstance>& edges_of(ZoneGraph& graph, const PathStep& from, const PathStep& to) {
+  return graph.transitions(from.discrete)[to.transition].edges;
+}
+
+}  // namespace
+
 std::vector<SymbolicTraceStep> symbolic_trace(ZoneGraph& graph, const std::vector<PathStep>& path) {
   std::vector<SymbolicTraceStep> out;
   for (std::size_t k = 0; k < path.size(); ++k) {
-    SymbolicTraceStep s;
-    if (k > 0)
-      s.transition = graph.describe_transition(graph.transitions(path[k - 1].discrete)[path[k].transition]);
-    s.state = graph.describe_discrete(path[k].discrete);
-    s.zone = graph.describe_zone(path[k].zone);
-    out.push_back(std::move(s));
+    out.push_back({k > 0 ? edges_of(graph, path[k - 1], path[k]) : std::vector<EdgeInstance>{}, false,
+                   trace_state(graph, path[k].discrete), path[k].zone});
   }
   return out;
 }
@@ -36,11 +46,9 @@ struct Point {
   }
 };
 
-std::string rational(std::int64_t n, std::int64_t d) {
+Rational rational(std::int64_t n, std::int64_t d) {
   const std::int64_t g = std::gcd(n < 0 ? -n : n, d);
-  n /= g;
-  d /= g;
-  return d == 1 ? std::to_string(n) : std::to_string(n) + "/" + std::to_string(d);
+  return {n / g, d / g};
 }
 
 constexpr std::int64_t max_denominator = std::int64_t{1} << 40;
@@ -115,17 +123,15 @@ void concrete_trace(ZoneGraph& graph, const std::vector<PathStep>& path, const F
     const Transition& t = graph.transitions(path[k - 1].discrete)[path[k].transition];
     before[k - 1] = graph.predecessor(t, entry);
     if (before[k - 1].is_empty()) {
-      trace.concrete_note = "no concrete run found along the symbolic path";
+      trace.concrete_run = ConcreteRun::no_run;
       return;
     }
   }
-  const auto names = graph.clock_names();
   Point p;
   p.numerators.assign(dim, 0);
   auto clocks = [&] {
-    std::vector<std::pair<std::string, std::string>> out;
-    for (std::uint32_t k = 1; k < dim; ++k)
-      out.emplace_back(names[k], rational(p.numerators[k], p.denominator));
+    std::vector<Rational> out;
+    for (std::uint32_t k = 1; k < dim; ++k) out.push_back(rational(p.numerators[k], p.denominator));
     return out;
   };
   trace.initial_clocks = clocks();
@@ -138,7 +144,7 @@ void concrete_trace(ZoneGraph& graph, const std::vector<PathStep>& path, const F
     }
     if (!d) {
       trace.concrete.clear();
-      trace.concrete_note = "no concrete delay found (denominator limit or diagonal constraints)";
+      trace.concrete_run = ConcreteRun::no_delay;
       return;
     }
     for (std::uint32_t c = 1; c < dim; ++c) p.numerators[c] += *d;
@@ -148,14 +154,15 @@ void concrete_trace(ZoneGraph& graph, const std::vector<PathStep>& path, const F
       const Transition& t = graph.transitions(path[k].discrete)[path[k + 1].transition];
       for (const auto& r : t.resets)
         p.numerators[static_cast<std::size_t>(r.clock)] = std::int64_t{r.value} * p.denominator;
-      step.transition = graph.describe_transition(t);
-      step.state = graph.describe_discrete(path[k + 1].discrete);
+      step.transition = t.edges;
+      step.state = trace_state(graph, path[k + 1].discrete);
     } else {
-      step.state = graph.describe_discrete(path[k].discrete);
+      step.state = trace_state(graph, path[k].discrete);
     }
     step.clocks = clocks();
     trace.concrete.push_back(std::move(step));
   }
+  trace.concrete_run = ConcreteRun::given;
 }
 
 }  // namespace gotiga::solver::detail

@@ -29,16 +29,21 @@ std::string brief(const std::string& formula) {
   return formula.size() <= 160 ? formula : formula.substr(0, 150) + " ...";
 }
 
-std::string trace_text(const Trace& trace) {
-  std::string out = trace.kind + ":\n";
+std::string trace_text(const lang::CheckedSystem& system, const Trace& trace) {
+  std::string out = std::string(trace_kind_name(trace.kind)) + ":\n";
   for (std::size_t k = 0; k < trace.symbolic.size(); ++k) {
     const auto& step = trace.symbolic[k];
     if (trace.loop_start >= 0 && static_cast<std::size_t>(trace.loop_start) == k)
       out += "  -- loop starts here --\n";
-    if (!step.transition.empty()) out += "  --> " + step.transition + "\n";
-    out += "  " + step.state + (step.zone.empty() ? std::string() : "  [" + step.zone + "]") + "\n";
+    for (std::size_t e = 0; e < step.transition.size(); ++e) {
+      const EdgeInstance& edge = step.transition[e];
+      out += (e ? ", " : "  --> ") + system.describe_edge(edge.process, edge.edge, edge.bindings);
+    }
+    if (!step.transition.empty()) out += "\n";
+    out += "  " + system.describe_discrete(step.state.locations, step.state.variables) + "  [" +
+           zones::to_constraint_string(step.zone, trace.clock_names) + "]\n";
   }
-  if (!trace.ending.empty()) out += "  (" + trace.ending + ")\n";
+  if (trace.ending != PathEnding::none) out += std::string("  (") + path_ending_text(trace.ending) + ")\n";
   return out;
 }
 
@@ -387,7 +392,7 @@ RecheckResult recheck_checked(const ClosedLoop& loop, lang::CheckedSystem& syste
       result.status = RecheckResult::Status::failed;
       result.reason =
           "'" + brief(check.query.formula) + "' is not satisfied (" + check.query.meaning + " fails)";
-      if (r.trace) result.trace = trace_text(*r.trace);
+      if (r.trace) result.trace = trace_text(system, *r.trace);
     }
     result.checks.push_back(check);
     break;

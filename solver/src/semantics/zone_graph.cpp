@@ -741,41 +741,11 @@ std::string ZoneGraph::describe_zone(const DBM& zone) const {
 std::string ZoneGraph::describe_discrete(DiscreteId state) const {
   const auto locs = store_.locations(state);
   const auto vars = store_.variables(state);
-  std::string s = "(";
-  s += system_.describe_locations(std::vector<std::int32_t>(locs.begin(), locs.end()));
-  s += ")";
-  if (!vars.empty()) {
-    s += " ";
-    s += system_.describe_state(std::vector<std::int32_t>(vars.begin(), vars.end()));
-  }
-  return s;
+  return system_.describe_discrete({locs.begin(), locs.end()}, {vars.begin(), vars.end()});
 }
 
 std::string ZoneGraph::describe_edge(const EdgeInstance& e) const {
-  const auto& proc = system_.processes[static_cast<std::size_t>(e.process)];
-  const auto& edge = proc.edges[static_cast<std::size_t>(e.edge)];
-  std::ostringstream out;
-  out << proc.name << "." << proc.locations[static_cast<std::size_t>(edge.source)].name << " -> " << proc.name
-      << "." << proc.locations[static_cast<std::size_t>(edge.target)].name << " {";
-  std::vector<std::string> parts;
-  if (edge.document) {
-    if (!edge.document->select.empty()) parts.push_back(edge.document->select.text);
-    if (!edge.document->guard.empty()) parts.push_back(edge.document->guard.text);
-    if (!edge.document->synchronisation.empty()) parts.push_back(edge.document->synchronisation.text);
-    if (!edge.document->assignment.empty()) parts.push_back(edge.document->assignment.text);
-  }
-  for (std::size_t k = 0; k < parts.size(); ++k) {
-    std::string p = parts[k];
-    std::replace(p.begin(), p.end(), '\n', ' ');
-    std::replace(p.begin(), p.end(), '\r', ' ');
-    out << (k ? "; " : " ") << p;
-  }
-  out << (parts.empty() ? "}" : " }");
-  for (std::size_t k = 0; k < edge.selections.size(); ++k)
-    out << (k ? ", " : " [") << edge.selections[k].name << "="
-        << e.bindings[static_cast<std::size_t>(edge.selections[k].binding)]
-        << (k + 1 == edge.selections.size() ? "]" : "");
-  return out.str();
+  return system_.describe_edge(e.process, e.edge, e.bindings);
 }
 
 std::string ZoneGraph::describe_transition(const Transition& t) const {

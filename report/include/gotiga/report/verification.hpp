@@ -14,6 +14,8 @@ namespace gotiga::report {
 
 struct QueryOutcome {
   const models::language::CheckedQuery* query = nullptr;
+  // The system checked: names the trace's locations, variables and edges.
+  const models::language::CheckedSystem* system = nullptr;
   std::string status;  // satisfied, not_satisfied, limit, refused, needs_solve (a control: query), error
   std::string message;
   solver::CheckResult result;

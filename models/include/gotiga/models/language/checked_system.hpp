@@ -231,6 +231,13 @@ struct CheckedSystem {
   [[nodiscard]] std::string describe_locations(const std::vector<std::int32_t>& locations) const;
   // "len=2 Gate.list[0]=3 ..." for messages.
   [[nodiscard]] std::string describe_state(const std::vector<std::int32_t>& state) const;
+  // "(Train(0).Appr, Gate.Free) len=0 ..." : locations, then variables.
+  [[nodiscard]] std::string describe_discrete(const std::vector<std::int32_t>& locations,
+                                              const std::vector<std::int32_t>& state) const;
+  // "P.a -> P.b { guard; sync; update } [i=2]": edge `edge` of process
+  // `process` with the values of its selections.
+  [[nodiscard]] std::string describe_edge(std::int32_t process, std::int32_t edge,
+                                          const std::vector<std::int32_t>& bindings) const;
 };
 
 // Locations whose invariant has a strict clock bound (`x < 5`): UPPAAL-TIGA

@@ -43,30 +43,77 @@ struct CheckOptions {
 
 enum class Verdict { satisfied, not_satisfied, limit_reached };
 
+// A diagnostic trace is data: states, transitions and delays, rendered by
+// the caller (report/verification.hpp) against the checked system.
+
+// The discrete part of a state: the location of each process (index in its
+// Process::locations) and the variables as CheckedSystem lays them out.
+struct TraceState {
+  std::vector<std::int32_t> locations;
+  std::vector<std::int32_t> variables;
+};
+
+// An exact rational numerator / denominator (denominator > 0, lowest terms).
+struct Rational {
+  std::int64_t numerator = 0;
+  std::int64_t denominator = 1;
+};
+
 struct SymbolicTraceStep {
-  std::string transition;  // how this state was reached (empty for the first)
-  std::string state;       // locations and variables
-  std::string zone;        // clock constraints
+  std::vector<EdgeInstance> transition;  // how this state was reached (empty for the first)
+  // p --> q: the maximal path avoiding q starts inside the previous state's
+  // p-states (no transition leads here).
+  bool from_previous_p_states = false;
+  TraceState state;
+  zones::DBM zone;
 };
 
 struct ConcreteTraceStep {
-  std::string delay;                                        // before the transition, e.g. "3/2"
-  std::string transition;                                   // empty for the final delay
-  std::string state;                                        // after the transition
-  std::vector<std::pair<std::string, std::string>> clocks;  // values after the transition
+  Rational delay;                        // before the transition
+  std::vector<EdgeInstance> transition;  // empty for the final delay
+  TraceState state;                      // after the transition
+  std::vector<Rational> clocks;          // values after the transition of clocks 1, 2, ...
+};
+
+enum class TraceKind {
+  witness,        // E<>, E[]
+  counterexample  // A[], A<>, -->
+};
+
+// Why a maximal path (E[]-style traces) is maximal.
+enum class PathEnding {
+  none,                // not a maximal-path trace
+  loop,                // infinite: the path returns to a state on it
+  time_divergence,     // time diverges while the predicate holds
+  deadlock,            // no transition is enabled and time cannot pass
+  invariant_deadlock,  // no transition is enabled and the invariant stops time
+};
+
+// Whether the trace has a concrete run, and why not.
+enum class ConcreteRun {
+  given,
+  reachability_only,  // concrete runs are given for E<> and A[] traces only
+  no_run,             // no concrete run found along the symbolic path
+  no_delay,           // no concrete delay found (denominator limit or diagonal constraints)
 };
 
 struct Trace {
-  std::string kind;  // "witness" (E<>, E[]) or "counterexample" (A[], A<>, -->)
+  TraceKind kind = TraceKind::witness;
   std::vector<SymbolicTraceStep> symbolic;
   // E[]/A<>/-->: index of the symbolic step where the loop starts, -1 when the
   // path ends in a time-divergent or deadlocked state.
   std::int64_t loop_start = -1;
-  std::string ending;  // why the path is maximal (E[]-style traces)
-  std::vector<std::pair<std::string, std::string>> initial_clocks;
-  std::vector<ConcreteTraceStep> concrete;  // empty if not available
-  std::string concrete_note;                // why not, if not
+  PathEnding ending = PathEnding::none;
+  std::vector<std::string> clock_names;     // indexed like the zones' clocks (0: the reference clock)
+  std::vector<Rational> initial_clocks;     // of clocks 1, 2, ...
+  std::vector<ConcreteTraceStep> concrete;  // empty unless concrete_run is given
+  ConcreteRun concrete_run = ConcreteRun::reachability_only;
 };
+
+// "witness", "counterexample".
+const char* trace_kind_name(TraceKind kind);
+// "infinite: the path returns to a state on it (loop)", ... ("" for none).
+const char* path_ending_text(PathEnding ending);
 
 struct CheckStatistics {
   std::size_t explored = 0;  // symbolic states expanded
