@@ -8,6 +8,9 @@
 
 #include "solver_test_support.hpp"
 
+// The models below are aggregates with most fields left empty on purpose.
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+
 namespace gotiga::testing {
 namespace {
 
