@@ -30,6 +30,7 @@ gotiga_test_suite(golog LIBS gotiga::golog gotiga::importers gotiga::exporters g
 gotiga_test_suite(mtl2ta LIBS gotiga::test_observer_runner gotiga::mtl2ta gotiga::synthesis gotiga::golog gotiga::solver gotiga::models)
 gotiga_test_suite(solver LIBS gotiga::solver gotiga::report gotiga::importers gotiga::exporters gotiga::models PkgConfig::LIBXML2)
 gotiga_test_suite(synthesis LIBS gotiga::synthesis gotiga::solver gotiga::mtl2ta gotiga::models)
+gotiga_test_suite(report LIBS gotiga::report gotiga::synthesis gotiga::solver gotiga::models)
 gotiga_test_suite(cli LIBS gotiga::cli gotiga::solver gotiga::mtl2ta gotiga::models)
 # The solver's own passed list (solver/src/semantics/subsumption_store.hpp) is tested directly.
 target_include_directories(test_solver PRIVATE ${CMAKE_SOURCE_DIR}/solver/src)

@@ -66,7 +66,7 @@ void write_dot(const std::string& path, const std::string& text, bool png,
 int run_synth(const po::variables_map& vm) {
   const auto total_start = std::chrono::steady_clock::now();
   const bool json = vm.count("json") > 0;
-  const std::string strategy_format = cli::strategy_format(vm);
+  const std::string strategy_format = cli::strategy_format(vm, /*table=*/true);
   exporters::ExportOptions export_options;
   export_options.profile = exporters::parse_profile(vm["profile"].as<std::string>());
   game::QueryOptions options = game_query_options(vm);
@@ -92,7 +92,7 @@ int run_synth(const po::variables_map& vm) {
   const bool want_dot = vm.count("dot") > 0;
   const std::string controller_file = vm.count("controller") ? vm["controller"].as<std::string>() : "";
   synthesis::Request request{options, !strategy_format.empty() || want_dot,
-                             vm.count("recheck") > 0 || !controller_file.empty()};
+                             vm.count("recheck") > 0 || !controller_file.empty(), /*explain_loss=*/true};
   synthesis::Outcome outcome;
   {
     const SolveProgress progress(request.options, !json);
@@ -150,7 +150,9 @@ int run_synth(const po::variables_map& vm) {
   // verdict stands, the requested file is missing).
   const bool controller_ok =
       !request.controller || controller_report.status == "passed" || controller_report.status == "none";
-  const int code = !limit.empty()                          ? exit_internal
+  // A counter-play the controller wins refutes "no controller": gotiga's bug.
+  const bool refuted = outcome.loss && outcome.loss->refuted;
+  const int code = !limit.empty() || refuted               ? exit_internal
                    : controller_report.status == "refused" ? exit_bad_input
                    : !controller_ok                        ? exit_internal
                    : result.winning                        ? exit_success
@@ -169,7 +171,8 @@ int run_synth(const po::variables_map& vm) {
                               omitted,
                               exactness ? &*exactness : nullptr,
                               !k_given,
-                              raise_k};
+                              raise_k,
+                              outcome.loss ? &*outcome.loss : nullptr};
   if (json) {
     std::cout << report::synth_json(summary, code);
     return code;
@@ -186,7 +189,8 @@ int run_synth(const po::variables_map& vm) {
 const CommandRegistrar registrar{Command{
     "synth", "synthesise a controller: Golog program + platform TA + MTL constraints (the main job)",
     "gotiga synth [--program P.golog] [--platform R.xml ...] (one or both) [--constraints C.mtl] "
-    "[--goal PRED] [-o GAME.xml] [--controller CTRL.xml] [--recheck] [--strategy text|json|dot] [--dot DIR] "
+    "[--goal PRED] [-o GAME.xml] [--controller CTRL.xml] [--recheck] [--strategy text|table|json|dot] [--dot "
+    "DIR] "
     "[--obligations K] [--json]",
     [](po::options_description& options, po::positional_options_description&) {
       options.add_options()("program", po::value<std::string>(), "the Golog program (.golog)")(
@@ -200,8 +204,8 @@ const CommandRegistrar registrar{Command{
           "profile,p", po::value<std::string>()->default_value("uppaal5"),
           "XML profile of -o: uppaal5, uppaal4, tiga017 (tiga017 also writes a sibling .q)")(
           "strategy", po::value<std::string>(),
-          "print the strategy (the environment's counter-strategy if no controller exists): text, json or "
-          "dot")(
+          "print the strategy (the environment's counter-strategy if no controller exists): text (per "
+          "state), table (per program step), json or dot")(
           "controller", po::value<std::string>(),
           "write the controller: the closed loop plant || Controller as UPPAAL XML (profile of --profile); "
           "implies --recheck, and the file is written only if the re-verification passes")(

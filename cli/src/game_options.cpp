@@ -46,10 +46,12 @@ solver::game::QueryOptions game_query_options(const po::variables_map& vm) {
   return options;
 }
 
-std::string strategy_format(const po::variables_map& vm) {
+std::string strategy_format(const po::variables_map& vm, bool table) {
   const std::string format = vm.count("strategy") ? vm["strategy"].as<std::string>() : "";
-  if (!format.empty() && format != "text" && format != "json" && format != "dot")
-    throw models::InputError({}, "--strategy must be text, json or dot, not '" + format + "'");
+  if (!format.empty() && format != "text" && format != "json" && format != "dot" &&
+      (!table || format != "table"))
+    throw models::InputError({}, std::string("--strategy must be text, ") + (table ? "table, " : "") +
+                                     "json or dot, not '" + format + "'");
   return format;
 }
 

@@ -1,5 +1,6 @@
 #include "gotiga/golog/checker.hpp"
 
+#include <algorithm>
 #include <functional>
 #include <map>
 #include <set>
@@ -883,6 +884,16 @@ class Checker {
     }
   }
 
+  // The action node of `step`, remembering the statement that performs it.
+  Program performed(StepId step, const Loc& where) {
+    auto& statements = result_.step_statements[step];
+    const bool known = std::any_of(statements.begin(), statements.end(), [&](const Loc& l) {
+      return l.line == where.line && l.column == where.column && l.file == where.file;
+    });
+    if (!known) statements.push_back(where);
+    return make_action(step);
+  }
+
   Program ground_stmt(const Stmt& s, Env& env) {
     spend();
     GroundingLevel level(*this, s.where);
@@ -937,17 +948,19 @@ class Checker {
       case StmtKind::start:
       case StmtKind::end: {
         int a = *theory().find_action(s.callee.text);
-        return make_action(theory().step_of(a, s.kind == StmtKind::start ? StepKind::start : StepKind::end,
-                                            lookup_all(env, s.args)));
+        return performed(theory().step_of(a, s.kind == StmtKind::start ? StepKind::start : StepKind::end,
+                                          lookup_all(env, s.args)),
+                         s.where);
       }
       case StmtKind::call: {
         if (auto a = theory().find_action(s.callee.text)) {
           auto args = lookup_all(env, s.args);
           if (theory().actions()[*a].kind == ActionKind::instant)
-            return make_action(theory().step_of(*a, StepKind::instant, args));
+            return performed(theory().step_of(*a, StepKind::instant, args), s.where);
           // A durative call a(x) is start(a(x)); end(a(x)).
-          return make_node(ProgramKind::sequence, {make_action(theory().step_of(*a, StepKind::start, args)),
-                                                   make_action(theory().step_of(*a, StepKind::end, args))});
+          return make_node(ProgramKind::sequence,
+                           {performed(theory().step_of(*a, StepKind::start, args), s.where),
+                            performed(theory().step_of(*a, StepKind::end, args), s.where)});
         }
         const auto* p = find_procedure(s.callee.text);
         Env inner;

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "gotiga/models/text.hpp"
+#include "gotiga/report/loss_explanation.hpp"
 
 namespace gotiga::report {
 
@@ -79,6 +80,7 @@ std::string synth_json(const SynthReport& report, int exit_code) {
       << ", \"verdict_final\": " << (report.advice.empty() ? "true" : "false")
       << (report.advice.empty() ? "" : ", \"advice\": " + models::json_quoted(report.advice)) << "}";
   if (!report.controller.json.empty()) j << ",\n  \"recheck\": " << report.controller.json;
+  if (report.loss && limit.empty()) j << ",\n  " << loss_json_members(*report.loss);
   if (report.strategy_format == "json") j << ",\n  \"strategy\": " << report.strategy;
   j << ",\n  \"exit_code\": " << exit_code << "\n}\n";
   return j.str();
@@ -118,6 +120,7 @@ SynthText synth_text(const SynthReport& report) {
                 report.seconds.total, report.seconds.unfold, report.seconds.compose, report.seconds.solve,
                 report.peak_memory_kib);
   out << timing;
+  if (report.loss && limit.empty()) out << loss_text(*report.loss);
   if (!report.controller.text.empty() && report.controller.status != "refused")
     out << report.controller.text << "\n";
   if (!limit.empty()) errors << "gotiga synth: resource limit: " << limit << "\n";
@@ -127,17 +130,19 @@ SynthText synth_text(const SynthReport& report) {
     errors << "error: no controller written: " << report.controller.text << "\n";
   for (const auto& w : report.written) written << "wrote       " << w << "\n";
   if (!report.strategy.empty()) {
-    if (report.strategy_format == "text") {
+    const bool readable = report.strategy_format == "text" || report.strategy_format == "table";
+    if (readable) {
       strategy << "\n"
                << (report.winning ? "Strategy for the controller"
                                   : "Counter-strategy of the environment (how it defeats every controller)")
+               << (report.strategy_format == "table" ? ", per program step" : "")
                << (report.omitted ? " (" + std::to_string(report.omitted) +
-                                        " observer bookkeeping or already-lost states left out)"
+                                        " observer bookkeeping, already-lost or unreachable states left out)"
                                   : "")
                << ":\n";
     }
     strategy << report.strategy;
-    if (report.strategy_format == "text") strategy << "\n";
+    if (readable) strategy << "\n";
   }
   return {out.str(), errors.str(), written.str(), strategy.str()};
 }

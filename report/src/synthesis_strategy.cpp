@@ -1,5 +1,6 @@
 #include "gotiga/report/synthesis_strategy.hpp"
 
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -7,6 +8,7 @@
 #include "gotiga/models/text.hpp"
 #include "gotiga/report/strategy.hpp"
 #include "gotiga/synthesis/strategy.hpp"
+#include "gotiga/synthesis/strategy_reach.hpp"
 
 namespace gotiga::report {
 
@@ -82,37 +84,127 @@ std::string state_line(solver::ZoneGraph& graph, const Game& g, solver::Discrete
   return line;
 }
 
+// The plant moves of a transition in the user's words ("Program: s_goto(m1,m2) + Arm: ...").
+std::string moves_text(const Game& g, const solver::Transition& t) {
+  std::string moves;
+  for (const auto& e : t.edges) {
+    const auto& p = g.system().processes[static_cast<std::size_t>(e.process)];
+    if (is_observer(g, p)) continue;
+    moves += (moves.empty() ? "" : " + ") + move_name(g.system(), e);
+  }
+  return moves;
+}
+
+// The states a user reads: reachable under the strategy, plant states only.
+game::Strategy shown_states(solver::ZoneGraph& graph, const Game& g, const game::Strategy& strategy,
+                            std::size_t& omitted) {
+  std::size_t unreachable = 0;
+  const game::Strategy reachable = synthesis::reachable_states_only(graph, strategy, unreachable);
+  const game::Strategy shown = synthesis::plant_states_only(graph, g, reachable, omitted);
+  omitted += unreachable;
+  return shown;
+}
+
 }  // namespace
 
 ReadableStrategy readable_strategy(solver::ZoneGraph& graph, const Game& g, const game::Strategy& strategy) {
   ReadableStrategy r;
-  const game::Strategy shown = synthesis::plant_states_only(graph, g, strategy, r.omitted);
+  const game::Strategy shown = shown_states(graph, g, strategy, r.omitted);
   const bool controller = strategy.player == game::Strategy::Player::controller;
+  // States that print identically (they differ only where the listing does
+  // not look, e.g. in the observers' bookkeeping) are listed once.
+  std::vector<std::pair<std::string, std::size_t>> blocks;  // text, how many states
+  std::map<std::string, std::size_t> index;
   for (const auto& s : shown.states) {
-    ++r.states;
-    r.text += "State " + std::to_string(r.states) + ": " + state_line(graph, g, s.discrete) + "\n";
+    std::string block = state_line(graph, g, s.discrete) + "\n";
     const auto& transitions = graph.transitions(s.discrete);
     for (const auto& rule : s.rules) {
       const std::string zone = game::federation_text(graph, rule.zone);
       if (!rule.transition) {
-        r.text += "  wait      while " + zone + "\n";
+        block += "  wait      while " + zone + "\n";
         continue;
       }
       const solver::Transition& t = transitions[*rule.transition];
-      std::string moves;
-      for (const auto& e : t.edges) {
-        const auto& p = g.system().processes[static_cast<std::size_t>(e.process)];
-        if (is_observer(g, p)) continue;
-        moves += (moves.empty() ? "" : " + ") + move_name(g.system(), e);
-      }
       const char* verb = controller && !t.controllable ? "  (forced) "
                          : controller                  ? "  do        "
                                                        : "  env does  ";
-      r.text += verb + moves + "  when " + zone + "\n";
+      block += verb + moves_text(g, t) + "  when " + zone + "\n";
     }
+    const auto [it, added] = index.emplace(block, blocks.size());
+    if (added)
+      blocks.emplace_back(std::move(block), 1);
+    else
+      ++blocks[it->second].second;
+  }
+  for (const auto& [block, count] : blocks) {
+    ++r.states;
+    r.text += "State " + std::to_string(r.states) +
+              (count > 1 ? " (" + std::to_string(count) + " states alike)" : "") + ": " + block;
   }
   if (r.states == 0)
     r.text = controller ? "(no decision is needed)\n" : "(the initial state is already lost)\n";
+  return r;
+}
+
+ReadableStrategy step_table(solver::ZoneGraph& graph, const Game& g, const game::Strategy& strategy) {
+  ReadableStrategy r;
+  const game::Strategy shown = shown_states(graph, g, strategy, r.omitted);
+  const bool controller = strategy.player == game::Strategy::Player::controller;
+  const lang::CheckedSystem& system = g.system();
+  std::int32_t program = -1;
+  for (std::size_t i = 0; i < system.processes.size(); ++i)
+    if (system.processes[i].name == "Program" && !is_observer(g, system.processes[i]))
+      program = static_cast<std::int32_t>(i);
+  // One row per (program step, rest of the state, move): the program step is
+  // the program's part of the state line, the rest is the platform's.
+  struct Row {
+    std::string step, platform, move, when;
+  };
+  std::map<std::int32_t, std::vector<Row>> rows;  // by program location, in the automaton's order
+  for (const auto& s : shown.states) {
+    const std::string line = state_line(graph, g, s.discrete);
+    const auto bar = line.find(" | ");
+    const bool has_program = program >= 0;
+    const std::string step = has_program ? line.substr(0, bar) : "";
+    std::string platform = has_program ? (bar == std::string::npos ? "" : line.substr(bar + 3)) : line;
+    for (auto k = platform.find(" | "); k != std::string::npos; k = platform.find(" | ", k))
+      platform.replace(k, 3, ", ");  // " | " separates the table's columns
+    const std::int32_t location = has_program ? graph.store().locations(s.discrete)[program] : 0;
+    const auto& transitions = graph.transitions(s.discrete);
+    for (const auto& rule : s.rules) {
+      if (!rule.transition) continue;  // the table says when to act; waiting is the rest
+      const solver::Transition& t = transitions[*rule.transition];
+      if (t.controllable != controller) continue;  // forced moves happen anyway
+      Row row{step, platform, moves_text(g, t), game::federation_text(graph, rule.zone)};
+      auto& list = rows[location];
+      const bool known = std::any_of(list.begin(), list.end(), [&](const Row& o) {
+        return o.step == row.step && o.platform == row.platform && o.move == row.move && o.when == row.when;
+      });
+      if (!known) list.push_back(std::move(row));
+    }
+  }
+  std::vector<Row> all;
+  for (auto& [location, list] : rows)
+    for (auto& row : list) all.push_back(std::move(row));
+  const Row header{program >= 0 ? "program step" : "", "platform", controller ? "do" : "env does", "when"};
+  std::size_t w0 = header.step.size(), w1 = header.platform.size(), w2 = header.move.size();
+  for (const auto& row : all) {
+    w0 = std::max(w0, row.step.size());
+    w1 = std::max(w1, row.platform.size());
+    w2 = std::max(w2, row.move.size());
+  }
+  auto padded = [](const std::string& s, std::size_t w) { return s + std::string(w - s.size(), ' '); };
+  auto print = [&](const Row& row) {
+    std::string text = program >= 0 ? padded(row.step, w0) + " | " : "";
+    r.text += text + padded(row.platform, w1) + " | " + padded(row.move, w2) + " | " + row.when + "\n";
+  };
+  if (all.empty()) {
+    r.text = controller ? "(no decision is needed)\n" : "(the initial state is already lost)\n";
+    return r;
+  }
+  print(header);
+  for (const auto& row : all) print(row);
+  r.states = all.size();
   return r;
 }
 
@@ -136,7 +228,7 @@ std::string dot_lines(const std::string& line) {
 
 std::string strategy_dot(solver::ZoneGraph& graph, const Game& g, const game::Strategy& strategy) {
   std::size_t omitted = 0;
-  const game::Strategy shown = synthesis::plant_states_only(graph, g, strategy, omitted);
+  const game::Strategy shown = shown_states(graph, g, strategy, omitted);
   std::map<solver::DiscreteId, const game::StateStrategy*> all, plant;
   for (const auto& s : strategy.states) all[s.discrete] = &s;
   for (const auto& s : shown.states) plant[s.discrete] = &s;
@@ -196,9 +288,9 @@ std::string strategy_dot(solver::ZoneGraph& graph, const Game& g, const game::St
 ReadableStrategy synthesis_strategy(solver::ZoneGraph& graph, const Game& g, const game::Strategy& strategy,
                                     const std::string& format) {
   if (format == "text") return readable_strategy(graph, g, strategy);
+  if (format == "table") return step_table(graph, g, strategy);
   ReadableStrategy answer;
-  if (format == "json")
-    answer.text = strategy_json(graph, synthesis::plant_states_only(graph, g, strategy, answer.omitted));
+  if (format == "json") answer.text = strategy_json(graph, shown_states(graph, g, strategy, answer.omitted));
   if (format == "dot") answer.text = strategy_dot(graph, g, strategy);
   return answer;
 }

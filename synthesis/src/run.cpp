@@ -8,6 +8,9 @@ namespace game = solver::game;
 
 Outcome run(Game& g, const Request& request) {
   Outcome outcome;
+  // The checker compiles the constraints' atoms into the system: before the zone graph.
+  std::optional<RunChecker> checker;
+  if (request.explain_loss) checker.emplace(g);
   outcome.solved = game::solve_query(g.system(), g.objective(), request.options);
   const game::GameResult& result = outcome.solved.result;
   if (result.limit) return outcome;
@@ -23,6 +26,8 @@ Outcome run(Game& g, const Request& request) {
     }
   }
   outcome.exactness = decide_exactness(g, result.winning, max_states);
+  if (checker && !result.winning)
+    outcome.loss = explain_loss(g, *checker, *outcome.solved.graph, outcome.solved.objective, result);
   return outcome;
 }
 

@@ -91,19 +91,42 @@ bool RunChecker::is_observer_step(solver::ZoneGraph& graph, const game::PlayedSt
   return true;
 }
 
+bool RunChecker::settled(solver::ZoneGraph& graph, solver::DiscreteId state) const {
+  return obs_turn_ < 0 || graph.store().variables(state)[static_cast<std::size_t>(obs_turn_)] == 0;
+}
+
+std::string RunChecker::program_action(solver::ZoneGraph& graph, solver::DiscreteId state) const {
+  const auto& theory_program = game_.program();
+  if (program_action_ < 0 || !theory_program) return "";
+  const std::int32_t a = graph.store().variables(state)[static_cast<std::size_t>(program_action_)];
+  return a > 0 ? theory_program->theory->step_name(static_cast<golog::StepId>(a - 1)) : "";
+}
+
+std::vector<std::string> RunChecker::fluent_names() const {
+  std::vector<std::string> names;
+  for (const auto& f : fluents_) names.push_back(f.name);
+  return names;
+}
+
+std::vector<bool> RunChecker::fluent_values(solver::ZoneGraph& graph, solver::DiscreteId state) {
+  std::vector<bool> values;
+  for (const auto& f : fluents_) values.push_back(value(graph, state, f.value) != 0);
+  return values;
+}
+
+const mtl2ta::Constraint* RunChecker::constraint(const std::string& name) const {
+  for (const auto& info : constraints_)
+    if (info.constraint->name == name) return info.constraint;
+  return nullptr;
+}
+
 RunCheck RunChecker::check(solver::ZoneGraph& graph, const game::PlayedRun& run, bool finished) {
   RunCheck result;
   const auto& theory_program = game_.program();
-  auto action_name = [&](solver::DiscreteId state) -> std::string {
-    if (program_action_ < 0 || !theory_program) return "";
-    const std::int32_t a = graph.store().variables(state)[static_cast<std::size_t>(program_action_)];
-    return a > 0 ? theory_program->theory->step_name(static_cast<golog::StepId>(a - 1)) : "";
-  };
+  auto action_name = [&](solver::DiscreteId state) { return program_action(graph, state); };
   // A position: a state in which the observers have settled (after a plant
   // step, or the initial state once observed).
-  auto settled = [&](solver::DiscreteId state) {
-    return obs_turn_ < 0 || graph.store().variables(state)[static_cast<std::size_t>(obs_turn_)] == 0;
-  };
+  auto settled = [&](solver::DiscreteId state) { return this->settled(graph, state); };
   auto observe = [&](solver::DiscreteId state, const game::ClockValuation& v, const game::Rational& time,
                      bool unsettled_too) {
     if (!unsettled_too && !settled(state)) return;

@@ -12,8 +12,8 @@ namespace gotiga::cli {
 // Throws models::InputError naming the option whose value is not one of its choices.
 solver::game::QueryOptions game_query_options(const po::variables_map& vm);
 
-// --strategy: "", "text", "json" or "dot".
-std::string strategy_format(const po::variables_map& vm);
+// --strategy: "", "text", "json" or "dot"; with `table` (synth) also "table".
+std::string strategy_format(const po::variables_map& vm, bool table = false);
 
 // Shows "states N, waiting M, T s" on stderr while `options` solve, when
 // stderr is a terminal and `enabled`; clears it when destroyed.

@@ -4,6 +4,7 @@
 // desugared `if`/`while`/durative calls. Plain tree: the direct interpreter
 // runs Definition 7 on it literally; the unfolder interns it (TermPool).
 
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -35,6 +36,10 @@ struct CheckedProgram {
   std::shared_ptr<Theory> theory;
   Program main;
   models::SourceLocation main_where;
+  // Per ground step: the statements (start, end or call) that perform it, in
+  // the order grounding meets them; a step reached through a procedure is
+  // positioned at the statement inside the procedure. Explanations name them.
+  std::map<StepId, std::vector<models::SourceLocation>> step_statements;
 };
 
 }  // namespace gotiga::golog

@@ -9,6 +9,7 @@
 #include "gotiga/report/controller.hpp"
 #include "gotiga/synthesis/exactness.hpp"
 #include "gotiga/synthesis/game.hpp"
+#include "gotiga/synthesis/loss_explanation.hpp"
 
 namespace gotiga::report {
 
@@ -30,6 +31,7 @@ struct SynthReport {
   const synthesis::Exactness* exactness = nullptr;
   bool obligations_default = true;  // K was not given
   std::string advice;  // JSON: non-empty when the verdict is not final (the text says so as UNDECIDED)
+  const synthesis::LossExplanation* loss = nullptr;  // a lost game: why (report/loss_explanation.hpp)
 };
 
 std::string synth_json(const SynthReport& report, int exit_code);

@@ -3,7 +3,9 @@
 // program configuration (its location and what holds), the platform's
 // locations and booleans, then "wait while ..." and "do s_goto(m1,m2) when
 // ...", with moves named by their program action or platform edge. Only the
-// plant states are shown (synthesis::plant_states_only).
+// plant states the strategy can reach from the initial state are shown
+// (synthesis::reachable_states_only, synthesis::plant_states_only), and
+// states that print identically are listed once.
 
 #include <string>
 #include <utility>
@@ -23,13 +25,21 @@ struct ReadableStrategy {
 ReadableStrategy readable_strategy(solver::ZoneGraph& graph, const synthesis::Game& game,
                                    const solver::game::Strategy& strategy);
 
+// Per program step: one row per program location (the program's part of a
+// state, in the automaton's order), the rest of the state, and each move the
+// strategy's player starts there with when ("--strategy table"). Waiting is
+// everything else; moves forced on the player are left out.
+ReadableStrategy step_table(solver::ZoneGraph& graph, const synthesis::Game& game,
+                            const solver::game::Strategy& strategy);
+
 // Graphviz: one box per plant state (with where to wait), one arrow per move
 // to the next plant state (after the observers' zero-time steps).
 std::string strategy_dot(solver::ZoneGraph& graph, const synthesis::Game& game,
                          const solver::game::Strategy& strategy);
 
 // The strategy as `synth --strategy FORMAT` prints it: "text" (readable_strategy),
-// "json" (the plant states only) or "dot"; `text` is empty for another format.
+// "table" (step_table), "json" (the states text shows, unmerged) or "dot";
+// `text` is empty for another format.
 ReadableStrategy synthesis_strategy(solver::ZoneGraph& graph, const synthesis::Game& game,
                                     const solver::game::Strategy& strategy, const std::string& format);
 

@@ -12,6 +12,7 @@
 #include "gotiga/solver/game/verified_controller.hpp"
 #include "gotiga/synthesis/exactness.hpp"
 #include "gotiga/synthesis/game.hpp"
+#include "gotiga/synthesis/loss_explanation.hpp"
 
 namespace gotiga::synthesis {
 
@@ -19,6 +20,7 @@ struct Request {
   solver::game::QueryOptions options;  // its max_states also bounds the re-checks
   bool strategy = false;               // extract the strategy (the environment's if the game is lost)
   bool controller = false;             // build and re-verify the controller (implies the strategy)
+  bool explain_loss = false;           // a lost game: a confirmed counter-play (loss_explanation.hpp)
 };
 
 // When the solve met a limit (solved.result.limit) the game is undecided and
@@ -28,6 +30,7 @@ struct Outcome {
   std::optional<solver::game::Strategy> strategy;
   std::optional<solver::game::VerifiedController> controller;
   std::optional<Exactness> exactness;
+  std::optional<LossExplanation> loss;  // explain_loss and the game is lost
 };
 
 // The game must outlive the outcome (the zone graph refers to it);

@@ -79,6 +79,15 @@ class RunChecker {
   // A step of the observers' zero-time bookkeeping alone (no plant edge).
   [[nodiscard]] bool is_observer_step(solver::ZoneGraph& graph, const solver::game::PlayedStep& step) const;
   [[nodiscard]] bool is_observer_process(std::int32_t process) const;
+  // A position of the word may be taken in `state`: the observers have settled.
+  [[nodiscard]] bool settled(solver::ZoneGraph& graph, solver::DiscreteId state) const;
+  // The program action recorded in `state` ("" without a program or for ACT_NONE).
+  [[nodiscard]] std::string program_action(solver::ZoneGraph& graph, solver::DiscreteId state) const;
+  // The program's ground fluents and Perf atoms, and their values in `state`.
+  [[nodiscard]] std::vector<std::string> fluent_names() const;
+  [[nodiscard]] std::vector<bool> fluent_values(solver::ZoneGraph& graph, solver::DiscreteId state);
+  // The constraints' formulas by name (null if there is no such constraint).
+  [[nodiscard]] const mtl2ta::Constraint* constraint(const std::string& name) const;
 
  private:
   struct AtomPredicate {
