@@ -49,17 +49,18 @@ void check_files(const po::variables_map& vm, const synthesis::Inputs& in, expor
 int run_synth(const po::variables_map& vm) {
   const auto total_start = std::chrono::steady_clock::now();
   const bool json = vm.count("json") > 0;
-  const std::string strategy_format = cli::strategy_format(vm);
+  const std::string strategy_format = cli::strategy_format(vm, /*table=*/true);
   exporters::ExportOptions export_options;
   export_options.profile = exporters::parse_profile(vm["profile"].as<std::string>());
   game::QueryOptions options = game_query_options(vm);
 
   const synthesis::Inputs inputs = synthesis_inputs(vm);
   check_files(vm, inputs, export_options.profile);
-  if (vm.count("fastest") && (vm.count("dot") || strategy_format == "dot"))
-    throw models::InputError({},
-                             "--fastest: the fastest controller's strategy is not drawn yet (no --dot, "
-                             "no --strategy dot)");
+  if (vm.count("fastest") && (vm.count("dot") || strategy_format == "dot" || strategy_format == "table"))
+    throw models::InputError(
+        {},
+        "--fastest: the fastest controller's strategy is printed as text or json only (no "
+        "--dot, no --strategy dot or table)");
   synthesis::Game g = build_game_reporting(inputs);
   game::check_game_restrictions(g.system());
 
@@ -79,7 +80,8 @@ int run_synth(const po::variables_map& vm) {
   const bool want_dot = vm.count("dot") > 0;
   const std::string controller_file = vm.count("controller") ? vm["controller"].as<std::string>() : "";
   synthesis::Request request{options, !strategy_format.empty() || want_dot,
-                             vm.count("recheck") > 0 || !controller_file.empty(), vm.count("fastest") > 0};
+                             vm.count("recheck") > 0 || !controller_file.empty(), vm.count("fastest") > 0,
+                             /*explain_loss=*/true};
   synthesis::Outcome outcome;
   {
     const ProgressOnStderr progress(request.options.solver.progress);
@@ -138,7 +140,9 @@ int run_synth(const po::variables_map& vm) {
       !request.controller || controller_report.status == "passed" || controller_report.status == "none";
   if (outcome.fastest && outcome.fastest->limit && limit.empty())
     limit = with_limit_option(outcome.fastest->limit->message, outcome.fastest->limit->kind);
-  const int code = !limit.empty()                          ? exit_internal
+  // A counter-play the controller wins refutes "no controller": gotiga's bug.
+  const bool refuted = outcome.loss && outcome.loss->refuted;
+  const int code = !limit.empty() || refuted               ? exit_internal
                    : controller_report.status == "refused" ? exit_bad_input
                    : !controller_ok                        ? exit_internal
                    : result.winning                        ? exit_success
@@ -158,7 +162,8 @@ int run_synth(const po::variables_map& vm) {
                               exactness ? &*exactness : nullptr,
                               !k_given,
                               raise_k,
-                              outcome.fastest.get()};
+                              outcome.fastest.get(),
+                              outcome.loss ? &*outcome.loss : nullptr};
   if (json) {
     std::cout << report::synth_json(summary, code);
     return code;
@@ -176,7 +181,8 @@ int run_synth(const po::variables_map& vm) {
 const CommandRegistrar registrar{Command{
     "synth", "synthesise a controller: Golog program + platform TA + MTL constraints (the main job)",
     "gotiga synth [--program P.golog] [--platform R.xml ...] (one or both) [--constraints C.mtl] "
-    "[--goal PRED] [-o GAME.xml] [--controller CTRL.xml] [--recheck] [--strategy text|json|dot] [--dot DIR] "
+    "[--goal PRED] [-o GAME.xml] [--controller CTRL.xml] [--recheck] [--strategy text|table|json|dot] [--dot "
+    "DIR] "
     "[--obligations K] [--fastest] [--json]",
     [](po::options_description& options, po::positional_options_description&) {
       options.add_options()("program", po::value<std::string>(), "the Golog program (.golog)")(
@@ -190,8 +196,8 @@ const CommandRegistrar registrar{Command{
           "profile,p", po::value<std::string>()->default_value("uppaal5"),
           "XML profile of -o: uppaal5, uppaal4, tiga017 (tiga017 also writes a sibling .q)")(
           "strategy", po::value<std::string>(),
-          "print the strategy (the environment's counter-strategy if no controller exists): text, json or "
-          "dot")(
+          "print the strategy (the environment's counter-strategy if no controller exists): text (per "
+          "state), table (per program step), json or dot")(
           "controller", po::value<std::string>(),
           "write the controller: the closed loop plant || Controller as UPPAAL XML (profile of --profile); "
           "implies --recheck, and the file is written only if the re-verification passes")(

@@ -27,9 +27,13 @@ solver::SearchOrder search_order(const po::variables_map& vm) {
       vm, "order", {{"bfs", solver::SearchOrder::breadth_first}, {"dfs", solver::SearchOrder::depth_first}});
 }
 
-std::string strategy_format(const po::variables_map& vm) {
+std::string strategy_format(const po::variables_map& vm, bool table) {
   if (!vm.count("strategy") || vm["strategy"].as<std::string>().empty()) return "";
-  return choice<std::string>(vm, "strategy", {{"text", "text"}, {"json", "json"}, {"dot", "dot"}});
+  Choices<std::string> formats{{"text", "text"}};
+  if (table) formats.emplace_back("table", "table");
+  formats.emplace_back("json", "json");
+  formats.emplace_back("dot", "dot");
+  return choice<std::string>(vm, "strategy", formats);
 }
 
 }  // namespace gotiga::cli

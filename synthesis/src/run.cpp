@@ -23,6 +23,9 @@ Outcome run(Game& g, const Request& request) {
     throw models::InputError(
         objective.where, "the controller export and its re-check do not handle the fastest controller yet");
   Outcome outcome;
+  // The checker compiles the constraints' atoms into the system: before the zone graph.
+  std::optional<RunChecker> checker;
+  if (request.explain_loss) checker.emplace(g);
   outcome.solved = game::solve_query(g.system(), objective, request.options);
   const game::GameResult& result = outcome.solved.result;
   if (result.limit) return outcome;
@@ -44,6 +47,8 @@ Outcome run(Game& g, const Request& request) {
     }
   }
   outcome.exactness = decide_exactness(g, result.winning, max_states);
+  if (checker && !result.winning)
+    outcome.loss = explain_loss(g, *checker, *outcome.solved.graph, outcome.solved.objective, result);
   return outcome;
 }
 

@@ -56,7 +56,8 @@ TEST(CommittedStorage, ACounterexampleThroughACommittedChainHasItsTrace) {
   ASSERT_EQ(r.verdict, solver::Verdict::not_satisfied);
   ASSERT_TRUE(r.trace.has_value());
   ASSERT_FALSE(r.trace->symbolic.empty());
-  EXPECT_NE(r.trace->symbolic.back().state.find("Bad"), std::string::npos) << r.trace->symbolic.back().state;
+  const std::string last = m->system.describe_locations(r.trace->symbolic.back().state.locations);
+  EXPECT_NE(last.find("Bad"), std::string::npos) << last;
   // N, C (i = 0), ..., C (i = 68), N, C, Bad: the whole unstored chain.
   EXPECT_GT(r.trace->symbolic.size(), 68u);
 }

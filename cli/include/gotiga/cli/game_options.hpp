@@ -14,7 +14,7 @@ solver::game::QueryOptions game_query_options(const po::variables_map& vm);
 // --order (also `verify`'s): bfs or dfs.
 solver::SearchOrder search_order(const po::variables_map& vm);
 
-// --strategy: "", "text", "json" or "dot".
-std::string strategy_format(const po::variables_map& vm);
+// --strategy: "", "text", "json" or "dot"; with `table` (synth) also "table".
+std::string strategy_format(const po::variables_map& vm, bool table = false);
 
 }  // namespace gotiga::cli

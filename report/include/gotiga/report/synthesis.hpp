@@ -10,6 +10,7 @@
 #include "gotiga/solver/game/time_optimal.hpp"
 #include "gotiga/synthesis/exactness.hpp"
 #include "gotiga/synthesis/game.hpp"
+#include "gotiga/synthesis/loss_explanation.hpp"
 
 namespace gotiga::report {
 
@@ -32,6 +33,7 @@ struct SynthReport {
   bool obligations_default = true;  // K was not given
   std::string advice;  // JSON: non-empty when the verdict is not final (the text says so as UNDECIDED)
   const solver::game::SolvedTimeOptimal* fastest = nullptr;  // --fastest: the time-optimal game
+  const synthesis::LossExplanation* loss = nullptr;          // a lost game: why (report/loss_explanation.hpp)
 };
 
 std::string synth_json(const SynthReport& report, int exit_code);

@@ -14,6 +14,7 @@
 #include "gotiga/solver/game/verified_controller.hpp"
 #include "gotiga/synthesis/exactness.hpp"
 #include "gotiga/synthesis/game.hpp"
+#include "gotiga/synthesis/loss_explanation.hpp"
 
 namespace gotiga::synthesis {
 
@@ -24,6 +25,7 @@ struct Request {
   // Also solve the time-optimal game (the least worst-case completion time,
   // docs/synthesis.md); the strategy is then its strategy. Not with `controller`.
   bool fastest = false;
+  bool explain_loss = false;  // a lost game: a confirmed counter-play (loss_explanation.hpp)
 };
 
 // When the solve met a limit (solved.result.limit) the game is undecided and
@@ -35,6 +37,7 @@ struct Outcome {
   std::optional<Exactness> exactness;
   // Request::fastest: the time-optimal game (a limit there is in fastest->limit).
   std::unique_ptr<solver::game::SolvedTimeOptimal> fastest;
+  std::optional<LossExplanation> loss;  // explain_loss and the game is lost
 
   // The graph `strategy` refers to: the time-optimal game's when it was won.
   [[nodiscard]] solver::ZoneGraph& strategy_graph() const;
