@@ -15,7 +15,7 @@
 #include <map>
 
 #include "game/arena.hpp"
-#include "gotiga/models/declaration_edit.hpp"
+#include "game/clock_process.hpp"
 #include "gotiga/models/diagnostics.hpp"
 #include "gotiga/models/stopwatch.hpp"
 
@@ -29,34 +29,15 @@ namespace {
 // `network` with the divergence observer: one location, gotiga_tick <= 1, and
 // an uncontrollable edge at gotiga_tick == 1 that resets it (forced there).
 void add_divergence_observer(models::Network& network, const lang::CheckedQuery& query) {
-  for (const auto& t : network.templates)
-    if (t.name.text == divergence_process)
-      throw models::InputError(query.where, std::string("the model already has a template named ") +
-                                                divergence_process +
-                                                ", the Büchi game's divergence observer");
-  models::Template observer;
-  observer.name.text = divergence_process;
-  observer.declarations.text = std::string("clock ") + divergence_clock + ";";
-  models::Location run;
-  run.id = std::string(divergence_process) + "_run";
-  run.name = models::Text{"Run", {}, {}, false};
-  run.internal_name = "Run";
-  run.invariant.text = std::string(divergence_clock) + " <= 1";
-  observer.locations.push_back(run);
-  observer.initial = run.id;
+  models::Template& observer =
+      add_clock_process(network, query, divergence_process, divergence_clock,
+                        std::string(divergence_clock) + " <= 1", "the Büchi game's divergence observer");
   models::Edge tick;
-  tick.source = tick.target = run.id;
+  tick.source = tick.target = observer.initial;
   tick.guard.text = std::string(divergence_clock) + " == 1";
   tick.assignment.text = std::string(divergence_clock) + " = 0";
   tick.controllable = false;
   observer.edges.push_back(tick);
-  network.templates.push_back(std::move(observer));
-  models::Diagnostics diagnostics;
-  const models::SystemSection section = models::read_system_section(network, diagnostics);
-  if (diagnostics.has_errors() || !models::add_processes(network.system, section, {divergence_process}))
-    throw models::InputError(query.where,
-                             "the model has no system line to add the Büchi game's divergence "
-                             "observer to");
 }
 
 // The game's sets, per node of the arena.

@@ -6,7 +6,7 @@
 
 #include <chrono>
 
-#include "gotiga/models/declaration_edit.hpp"
+#include "game/clock_process.hpp"
 #include "gotiga/models/diagnostics.hpp"
 #include "gotiga/models/stopwatch.hpp"
 
@@ -71,25 +71,8 @@ class BoundedGames {
 // and clock of the model keeps its index) whose clock nothing resets: the
 // time since the start.
 void add_elapsed_time_clock(models::Network& network, const lang::CheckedQuery& query) {
-  for (const auto& t : network.templates)
-    if (t.name.text == elapsed_time_process)
-      throw models::InputError(query.where, std::string("the model already has a template named ") +
-                                                elapsed_time_process + ", the time-optimal query's clock");
-  models::Template timer;
-  timer.name.text = elapsed_time_process;
-  timer.declarations.text = std::string("clock ") + elapsed_time_clock + ";";
-  models::Location run;
-  run.id = std::string(elapsed_time_process) + "_run";
-  run.name = models::Text{"Run", {}, {}, false};
-  run.internal_name = "Run";
-  timer.locations.push_back(run);
-  timer.initial = run.id;
-  network.templates.push_back(std::move(timer));
-  models::Diagnostics diagnostics;
-  const models::SystemSection section = models::read_system_section(network, diagnostics);
-  if (diagnostics.has_errors() || !models::add_processes(network.system, section, {elapsed_time_process}))
-    throw models::InputError(query.where,
-                             "the model has no system line to add the time-optimal query's clock to");
+  add_clock_process(network, query, elapsed_time_process, elapsed_time_clock, "",
+                    "the time-optimal query's clock");
 }
 
 }  // namespace
