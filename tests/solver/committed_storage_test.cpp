@@ -30,6 +30,20 @@ std::unique_ptr<LoadedModel> spinning_model() {
                      "A[] !(P.C && i == 68 && k == 2 && P.x > 0)"});
 }
 
+// As spinning_model, but C has two zero-time self-loops (i + 1 and i + 2):
+// a branching committed state, whose paths unstored would number 2^63.
+std::unique_ptr<LoadedModel> branching_model() {
+  Tmpl p{"P",
+         "clock x;",
+         {{"N"}, {"C", "", false, true}, {"Bad"}},
+         {{"N", "C", "x >= 1 && k < 2", "", "x = 0, k = k + 1"},
+          {"C", "C", "", "", "i = (i + 1) % 70"},
+          {"C", "C", "", "", "i = (i + 2) % 70"},
+          {"C", "N"},
+          {"C", "Bad", "i == 68 && k == 2"}}};
+  return load_model("int i = 0; int k = 0;", {p}, "system P;", {"A[] !P.Bad", "E<> P.Bad", "A[] i < 70"});
+}
+
 }  // namespace
 
 TEST(CommittedStorage, SameVerdictsWithFewerStoredStates) {
@@ -60,4 +74,17 @@ TEST(CommittedStorage, ACounterexampleThroughACommittedChainHasItsTrace) {
   EXPECT_NE(last.find("Bad"), std::string::npos) << last;
   // N, C (i = 0), ..., C (i = 68), N, C, Bad: the whole unstored chain.
   EXPECT_GT(r.trace->symbolic.size(), 68u);
+}
+
+TEST(CommittedStorage, BranchingCommittedStatesAreStored) {
+  auto m = branching_model();
+  solver::CheckOptions unstored;
+  unstored.store_committed = false;
+  unstored.max_explored = 100000;  // far above the 3 x 140 + 3 states there are
+  EXPECT_EQ(verdicts(*m, unstored), "NSS");
+  unstored.want_trace = false;
+  EXPECT_EQ(verdicts(*m, unstored), "NSS");
+  const solver::CheckResult all = check(*m, 2);
+  const solver::CheckResult fewer = check(*m, 2, unstored);
+  EXPECT_LE(fewer.statistics.stored, all.statistics.stored);
 }

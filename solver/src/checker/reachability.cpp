@@ -24,7 +24,10 @@ struct Node {
   bool covered = false;               // replaced in the passed list by a larger zone
   bool expanded = false;              // its successors were computed (it may be a parent)
   std::uint32_t unstored = 0;         // not in the passed list: committed states in a row up to it
-  DBM zone;                           // released once covered, unless a trace may need it
+  // Unstored: the nearest stored ancestor. Stored: how many unstored
+  // descendants it has (bounded, below).
+  std::uint32_t anchor = no_node;
+  DBM zone;  // released once covered, unless a trace may need it
 };
 
 struct PassedNodes {
@@ -36,7 +39,10 @@ struct PassedNodes {
 constexpr std::uint32_t no_parent = no_node;
 
 // A committed chain longer than this stores one of its states, so that a
-// zero-time cycle of committed states ends in the passed list.
+// zero-time cycle of committed states ends in the passed list; and a stored
+// state has at most this many unstored descendants, so that branching
+// committed states (interleavings, several zero-time edges), whose paths
+// would otherwise multiply, are stored once the budget is spent.
 constexpr std::uint32_t max_unstored_committed = 64;
 
 }  // namespace
@@ -81,10 +87,14 @@ ReachabilityResult find_reachable(ZoneGraph& graph, const GoalFunction& goal_in,
     const auto index = static_cast<std::uint32_t>(nodes.size());
     if (!options.store_committed && parent != no_parent &&
         nodes[parent].unstored + 1 < max_unstored_committed && graph.committed(d)) {
-      nodes.push_back(
-          {d, parent, transition, no_node, false, false, nodes[parent].unstored + 1, std::move(zone)});
-      ++unstored_zones;
-      return index;
+      const std::uint32_t anchor = nodes[parent].unstored > 0 ? nodes[parent].anchor : parent;
+      if (nodes[anchor].anchor < max_unstored_committed) {
+        ++nodes[anchor].anchor;
+        nodes.push_back({d, parent, transition, no_node, false, false, nodes[parent].unstored + 1, anchor,
+                         std::move(zone)});
+        ++unstored_zones;
+        return index;
+      }
     }
     if (passed.insert(d, zone, index) != passed.none) return no_parent;
     for (const std::uint32_t k : passed.covered()) {
@@ -97,7 +107,7 @@ ReachabilityResult find_reachable(ZoneGraph& graph, const GoalFunction& goal_in,
         ++kept_covered;
       }
     }
-    nodes.push_back({d, parent, transition, no_node, false, false, 0, std::move(zone)});
+    nodes.push_back({d, parent, transition, no_node, false, false, 0, 0, std::move(zone)});
     return index;
   };
 
