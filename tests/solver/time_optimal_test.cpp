@@ -227,3 +227,21 @@ TEST(TimeOptimal, StrategyRunsReachTheGoalByTheOptimalTime) {
     }
   }
 }
+
+// Two steps of 1,000,000 each: the value 2,000,000 is beyond the largest
+// clock constant the zones compare with. A limit, with or without a bound
+// above it (before: the doubling built a goal constant 2^20 and the game
+// failed to type-check, an input error pointing into the generated goal).
+TEST(TimeOptimal, AValueBeyondTheLargestClockConstantIsALimit) {
+  auto m = one_clock_game(
+      {{"A", ""}, {"B", ""}, {"Goal", ""}},
+      {{"A", "B", "x>=1000000", "", "x=0", "", true}, {"B", "Goal", "x>=1000000", "", "", "", true}},
+      {"control_t*: A<> P.Goal", "control_t*(3000000): A<> P.Goal", "control_t*(1500000): A<> P.A"});
+  for (std::size_t k = 0; k < 2; ++k) {
+    const auto solved = game::solve_time_optimal(m->system, m->queries.at(k));
+    ASSERT_TRUE(solved->limit) << m->queries.at(k).formula;
+    EXPECT_NE(solved->limit->message.find("1048575"), std::string::npos) << solved->limit->message;
+    EXPECT_FALSE(solved->winning);
+  }
+  expect_optimum(*m, 2, 0, true);  // a bound above the largest constant is fine when the value is below it
+}

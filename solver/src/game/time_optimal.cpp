@@ -4,6 +4,7 @@
 
 #include "gotiga/solver/game/time_optimal.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "game/clock_process.hpp"
@@ -105,20 +106,22 @@ std::unique_ptr<SolvedTimeOptimal> solve_time_optimal(const lang::CheckedSystem&
   };
   // Every T >= high is won (with <= T), every T < low is lost.
   std::int64_t high = 0, low = 0;
+  auto beyond_the_largest_bound = [&] {
+    out->limit = SearchLimit{models::LimitKind::unspecified,
+                             "the optimal time exceeds " + std::to_string(max_optimal_time) +
+                                 ", the largest time gotiga's clock zones compare with"};
+    return finish();
+  };
   if (out->bound) {
-    high = *out->bound;
-    if (!games.wins(high, false)) return finish();
+    high = std::min(*out->bound, max_optimal_time);
+    if (!games.wins(high, false))
+      return !out->limit && *out->bound > max_optimal_time ? beyond_the_largest_bound() : finish();
   } else {
     if (!games.wins(std::nullopt, false)) return finish();
-    for (high = 1; !games.wins(high, false); high *= 2) {
+    for (high = 1; !games.wins(high, false); high = std::min(2 * high, max_optimal_time)) {
       if (out->limit) return finish();
       low = high + 1;
-      if (high >= max_optimal_time) {
-        out->limit = SearchLimit{models::LimitKind::unspecified,
-                                 "the optimal time exceeds " + std::to_string(max_optimal_time) +
-                                     " (give an upper bound u in control_t*(u): ...)"};
-        return finish();
-      }
+      if (high >= max_optimal_time) return beyond_the_largest_bound();
     }
   }
   while (low < high) {

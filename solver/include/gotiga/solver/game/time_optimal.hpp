@@ -17,6 +17,7 @@
 #include <optional>
 
 #include "gotiga/models/document.hpp"
+#include "gotiga/models/limits.hpp"
 #include "gotiga/models/language/checked_system.hpp"
 #include "gotiga/solver/game/solve_query.hpp"
 
@@ -50,8 +51,10 @@ struct SolvedTimeOptimal {
   SolvedTimeOptimal& operator=(const SolvedTimeOptimal&) = delete;
 };
 
-// Without a bound u the value is searched by doubling T up to this (a limit beyond).
-inline constexpr std::int64_t max_optimal_time = std::int64_t{1} << 30;
+// The largest T a bounded game can compare the elapsed-time clock with (the
+// zones' largest clock constant): a value beyond it, with or without a bound
+// u, is a limit, not an answer.
+inline constexpr std::int64_t max_optimal_time = models::max_clock_constant;
 
 // Solves a control_time_optimal query on `system` (which must come from a
 // network: system.network). Throws models::InputError if the model already
