@@ -1,6 +1,7 @@
 #include "gotiga/report/synthesis_strategy.hpp"
 
 #include <algorithm>
+#include <array>
 #include <map>
 #include <set>
 
@@ -40,9 +41,12 @@ std::string move_name(const lang::CheckedSystem& system, const solver::EdgeInsta
   return p.name + ": " + route;
 }
 
+bool made_from(const Game& g, const lang::Process& p, TemplateOrigin origin) {
+  return p.template_index >= 0 && g.template_origins()[static_cast<std::size_t>(p.template_index)] == origin;
+}
+
 bool is_observer(const Game& g, const lang::Process& p) {
-  return p.template_index >= 0 &&
-         g.template_origins()[static_cast<std::size_t>(p.template_index)] == TemplateOrigin::observer;
+  return made_from(g, p, TemplateOrigin::observer);
 }
 
 std::string state_line(solver::ZoneGraph& graph, const Game& g, solver::DiscreteId d) {
@@ -55,9 +59,7 @@ std::string state_line(solver::ZoneGraph& graph, const Game& g, solver::Discrete
     if (is_observer(g, p)) continue;
     const lang::CheckedLocation& l = p.locations[static_cast<std::size_t>(locations[i])];
     std::string part = p.name + " " + l.name;
-    if (p.template_index >= 0 &&
-        g.template_origins()[static_cast<std::size_t>(p.template_index)] == TemplateOrigin::program &&
-        l.document) {
+    if (made_from(g, p, TemplateOrigin::program) && l.document) {
       const std::string fluents = fluents_of(l.document->comment);
       if (!fluents.empty()) part += " " + fluents;
       if (l.document->comment.find("(final)") != std::string::npos) part += " (final)";
@@ -153,14 +155,14 @@ ReadableStrategy step_table(solver::ZoneGraph& graph, const Game& g, const game:
   const lang::CheckedSystem& system = g.system();
   std::int32_t program = -1;
   for (std::size_t i = 0; i < system.processes.size(); ++i)
-    if (system.processes[i].name == "Program" && !is_observer(g, system.processes[i]))
-      program = static_cast<std::int32_t>(i);
+    if (made_from(g, system.processes[i], TemplateOrigin::program)) program = static_cast<std::int32_t>(i);
   // One row per (program step, rest of the state, move): the program step is
   // the program's part of the state line, the rest is the platform's.
   struct Row {
     std::string step, platform, move, when;
   };
   std::map<std::int32_t, std::vector<Row>> rows;  // by program location, in the automaton's order
+  std::set<std::array<std::string, 4>> listed;
   for (const auto& s : shown.states) {
     const std::string line = state_line(graph, g, s.discrete);
     const auto bar = line.find(" | ");
@@ -176,11 +178,8 @@ ReadableStrategy step_table(solver::ZoneGraph& graph, const Game& g, const game:
       const solver::Transition& t = transitions[*rule.transition];
       if (t.controllable != controller) continue;  // forced moves happen anyway
       Row row{step, platform, moves_text(g, t), game::federation_text(graph, rule.zone)};
-      auto& list = rows[location];
-      const bool known = std::any_of(list.begin(), list.end(), [&](const Row& o) {
-        return o.step == row.step && o.platform == row.platform && o.move == row.move && o.when == row.when;
-      });
-      if (!known) list.push_back(std::move(row));
+      if (listed.insert({row.step, row.platform, row.move, row.when}).second)
+        rows[location].push_back(std::move(row));
     }
   }
   std::vector<Row> all;
