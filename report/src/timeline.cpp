@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "gotiga/mtl2ta/evaluator.hpp"
+#include "gotiga/solver/game/time_optimal.hpp"
 
 namespace gotiga::report {
 namespace {
@@ -128,12 +129,14 @@ Timeline run_timeline(solver::ZoneGraph& graph, const game::PlayedRun& run, cons
   Timeline timeline;
   timeline.title = title;
   timeline.end = run.end_time;
-  // The platform processes (all processes of a TIGA model), not the program or the observers.
+  // The platform processes (all processes of a TIGA model), not the program,
+  // the observers or the time-optimal game's elapsed-time process.
   std::vector<std::size_t> shown;
   for (std::size_t p = 0; p < system.processes.size(); ++p) {
     const auto t = static_cast<std::size_t>(system.processes[p].template_index);
-    if (!g ||
-        (t < g->template_origins().size() && g->template_origins()[t] == synthesis::TemplateOrigin::platform))
+    if (g ? t < g->template_origins().size() &&
+                g->template_origins()[t] == synthesis::TemplateOrigin::platform
+          : system.processes[p].name != game::elapsed_time_process)
       shown.push_back(p);
   }
   for (std::size_t p : shown) timeline.locations.push_back({system.processes[p].name, {}});

@@ -107,6 +107,20 @@ TEST(Timeline, ATigaModelHasOneLanePerProcessAndNoActions) {
   EXPECT_EQ(count(svg, "//g[@class='action']"), 0u);
 }
 
+// The fastest strategy is played on the model with the time-optimal game's
+// elapsed-time process added; that process is not the model's and gets no lane.
+TEST(Timeline, TheFastestStrategyOfATigaModelDrawsOnlyTheModelsProcesses) {
+  TempDir dir;
+  const std::string path = dir.file("door.svg");
+  auto r = run_gotiga("simulate '" + std::string(GOTIGA_SOURCE_DIR) +
+                      "/examples/uppaal/robot-door.xml' --runs 1 --fastest --timeline '" + path + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  pugi::xml_document svg;
+  ASSERT_TRUE(svg.load_file(path.c_str()));
+  EXPECT_EQ(count(svg, "//g[@class='lane']"), 2u);  // Robot, Door
+  EXPECT_EQ(slurp(path).find("gotiga_Time"), std::string::npos);
+}
+
 TEST(Timeline, AnOutputThatIsAnInputOrNotSvgOrHtmlIsRefused) {
   TempDir dir;
   // A platform file named like a timeline: writing over it is refused before anything is read.

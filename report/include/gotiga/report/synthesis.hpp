@@ -32,7 +32,7 @@ struct SynthReport {
   const synthesis::Exactness* exactness = nullptr;
   bool obligations_default = true;  // K was not given
   std::string advice;  // JSON: non-empty when the verdict is not final (the text says so as UNDECIDED)
-  const solver::game::SolvedTimeOptimal* fastest = nullptr;  // --fastest: the time-optimal game
+  const solver::game::SolvedTimeOptimal* fastest = nullptr;  // the fastest controller's time-optimal game
   const synthesis::LossExplanation* loss = nullptr;          // a lost game: why (report/loss_explanation.hpp)
 };
 

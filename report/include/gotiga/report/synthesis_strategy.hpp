@@ -27,7 +27,7 @@ ReadableStrategy readable_strategy(solver::ZoneGraph& graph, const synthesis::Ga
 
 // Per program step: one row per program location (the program's part of a
 // state, in the automaton's order), the rest of the state, and each move the
-// strategy's player starts there with when ("--strategy table"). Waiting is
+// strategy's player starts there with when (the per-step table). Waiting is
 // everything else; moves forced on the player are left out.
 ReadableStrategy step_table(solver::ZoneGraph& graph, const synthesis::Game& game,
                             const solver::game::Strategy& strategy);

@@ -19,19 +19,19 @@ std::string optimal_time_text(const solver::game::SolvedTimeOptimal& solved);
 // if q cannot be forced), "time_bound": u or null, "bounded_games": n.
 std::string optimal_time_json(const solver::game::SolvedTimeOptimal& solved);
 
-// synth --fastest: one line, "fastest     ..." (the least worst-case
+// The fastest controller of a synthesis game: one line, "fastest     ..." (the least worst-case
 // completion time of the program), and the JSON member "fastest": {"value":
 // N, "attained": B} (null if there is none: no controller, or a limit).
 std::string completion_time_text(const solver::game::SolvedTimeOptimal& solved);
 std::string completion_time_json(const solver::game::SolvedTimeOptimal& solved);
 
-// synth --fastest --strategy text|json: the time-optimal game's strategy in
+// The fastest controller's strategy as text or json: the time-optimal game's strategy in
 // verifytga's shape (every state, the clock gotiga_Time.gotiga_time in the
 // zones; the per-program-step table reads the synthesis game's own system).
 ReadableStrategy fastest_strategy(solver::ZoneGraph& graph, const solver::game::Strategy& strategy,
                                   const std::string& format);
 
-// simulate --fastest: the optimal time and the latest instant at which a
+// After playing the fastest strategy: the optimal time and the latest instant at which a
 // run reached the goal (the runs' goal includes the bound, so a run that
 // exceeds it already failed).
 std::string fastest_play_text(const solver::game::SolvedTimeOptimal& solved,

@@ -1,5 +1,5 @@
 #pragma once
-// One simulated run as a timeline (`gotiga simulate --timeline run.svg|html`):
+// One simulated run as a timeline (SVG, or an HTML page with the SVG inline):
 // the program's actions as bars from start to end, one lane per platform
 // process showing its location over time, and below them, per MTL constraint,
 // whether the run so far satisfies it (the reference evaluator on each
