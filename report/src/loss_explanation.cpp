@@ -17,13 +17,6 @@ std::string joined(const std::vector<std::string>& parts, const char* separator 
   return s;
 }
 
-std::string move_text(const CounterPlayMove& m) {
-  std::string s = std::string(m.by_controller ? "controller" : "environment") + ": " + m.process + " " +
-                  m.from + " -> " + m.to;
-  if (!m.action.empty()) s += " (" + m.action + ")";
-  return s;
-}
-
 std::string confirmed_by(const CounterPlayExplanation& e) {
   return e.program_checked ? "the MTL reference evaluator and the Golog interpreter"
                            : "the MTL reference evaluator";
@@ -42,6 +35,21 @@ std::string json_strings(const std::vector<std::string>& items) {
 }
 
 }  // namespace
+
+std::string move_text(const CounterPlayMove& m) {
+  std::string s = std::string(m.by_controller ? "controller" : "environment") + ": " + m.process + " " +
+                  m.from + " -> " + m.to;
+  if (!m.action.empty()) s += " (" + m.action + ")";
+  return s;
+}
+
+std::string move_json(const CounterPlayMove& m) {
+  std::string s = std::string("{\"by\": ") + (m.by_controller ? "\"controller\"" : "\"environment\"") +
+                  ", \"process\": " + models::json_quoted(m.process) +
+                  ", \"from\": " + models::json_quoted(m.from) + ", \"to\": " + models::json_quoted(m.to);
+  if (!m.action.empty()) s += ", \"action\": " + models::json_quoted(m.action);
+  return s + "}";
+}
 
 std::string loss_text(const synthesis::LossExplanation& loss) {
   std::ostringstream out;
@@ -90,14 +98,7 @@ std::string loss_json_members(const synthesis::LossExplanation& loss) {
       j << (k ? ",\n      " : "\n      ") << "{\"time\": " << models::json_quoted(p.time.to_string())
         << ", \"action\": " << models::json_quoted(p.action) << ", \"atoms\": " << json_strings(p.true_atoms)
         << ", \"moves\": [";
-      for (std::size_t i = 0; i < p.moves.size(); ++i) {
-        const auto& m = p.moves[i];
-        j << (i ? ", " : "") << "{\"by\": " << (m.by_controller ? "\"controller\"" : "\"environment\"")
-          << ", \"process\": " << models::json_quoted(m.process)
-          << ", \"from\": " << models::json_quoted(m.from) << ", \"to\": " << models::json_quoted(m.to);
-        if (!m.action.empty()) j << ", \"action\": " << models::json_quoted(m.action);
-        j << "}";
-      }
+      for (std::size_t i = 0; i < p.moves.size(); ++i) j << (i ? ", " : "") << move_json(p.moves[i]);
       j << "], \"fluent_changes\": " << json_strings(p.fluent_changes) << "}";
     }
     j << "]}";

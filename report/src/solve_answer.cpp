@@ -7,6 +7,7 @@
 #include "gotiga/report/controller.hpp"
 #include "gotiga/report/diagnostics.hpp"
 #include "gotiga/report/query_kinds.hpp"
+#include "gotiga/report/solve_counter_play.hpp"
 #include "gotiga/report/strategy.hpp"
 #include "gotiga/report/verification.hpp"
 #include "gotiga/solver/checker/model_checker.hpp"
@@ -37,6 +38,12 @@ QueryAnswer solve_control(const lang::CheckedSystem& system, const lang::Checked
   solver::ZoneGraph& graph = *solved.graph;
   const std::string& strategy_format = request.strategy_format;
   answer.status = result.winning ? "satisfied" : "not_satisfied";
+  if (!result.winning) {
+    // Why there is no controller: one confirmed play of the environment's counter-strategy.
+    const SolveLossExplanation loss = explain_lost_query(graph, solved.objective, result);
+    answer.detail_text = solve_loss_text(loss);
+    answer.detail_json = solve_loss_json(loss);
+  }
   if (!strategy_format.empty() || request.recheck) {
     game::Strategy strategy = game::extract_strategy(graph, result);
     if (strategy_format == "text") answer.strategy_text = strategy_text(graph, strategy);

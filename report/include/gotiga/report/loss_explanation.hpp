@@ -10,6 +10,10 @@
 
 namespace gotiga::report {
 
+// One plant move: "environment: Arm Idle -> Moving (e_goto(m1,m2))", and as a JSON object.
+[[nodiscard]] std::string move_text(const synthesis::CounterPlayMove& move);
+[[nodiscard]] std::string move_json(const synthesis::CounterPlayMove& move);
+
 [[nodiscard]] std::string loss_text(const synthesis::LossExplanation& loss);
 // `"counter_play": {...}` (or null) and, if found, `"never_finishes": {...}`,
 // each on its own line after ",\n  ".
