@@ -94,7 +94,8 @@ int run_solve(const po::variables_map& vm) {
   for (const auto& a : answers) {
     any_false |= a.status == "not_satisfied";
     // A controller that fails its recheck is an internal error (exit 3).
-    any_limit |= a.status == "limit" || a.controller_status == "failed" || a.controller_status == "limit";
+    any_limit |= a.status == "limit" || a.controller_status == "failed" || a.controller_status == "limit" ||
+                 a.internal_error;
     any_refused |= a.status == "refused" || a.controller_status == "refused";
   }
   const int code = any_limit     ? exit_internal

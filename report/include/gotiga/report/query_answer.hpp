@@ -19,6 +19,9 @@ struct QueryAnswer {
   // status "limit": the limit met, so that the caller can name what raises it.
   std::optional<models::LimitKind> limit_kind;
   std::string error_line;  // a refusal as printed on stderr
+  // The answer contradicts itself (a lost game whose counter-play the
+  // controller wins): gotiga's bug, exit 3, with error_line saying so.
+  bool internal_error = false;
   std::size_t states = 0;
   double seconds = 0;      // wall-clock time
   double cpu_seconds = 0;  // CPU time of this process
