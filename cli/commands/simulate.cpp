@@ -87,7 +87,6 @@ int simulate(const po::variables_map& vm) {
   std::optional<synthesis::RunChecker> checker;
   if (synthesis_inputs_given) {
     synth.emplace(build_game_reporting(*inputs));
-    checker.emplace(*synth);  // compiles into the system: before the zone graph
     system = &synth->system();
     query = &synth->objective();
   } else {
@@ -100,20 +99,21 @@ int simulate(const po::variables_map& vm) {
   }
   game::check_game_restrictions(*system);
   game::QueryOptions solve_options = game_query_options(vm);
+  // The time-optimal game is the model with a clock process appended last.
   std::unique_ptr<game::SolvedTimeOptimal> fastest;
+  if (vm.count("fastest") || query->kind == lang::QueryKind::control_time_optimal)
+    fastest = game::time_optimal_model(*system, *query);
+  // The checker compiles into the system the runs are played on: before its zone graph.
+  if (synth) checker.emplace(*synth, fastest ? fastest->system : synth->system());
   game::SolvedQuery solved = [&] {
     const ProgressOnStderr progress(solve_options.solver.progress);
-    if (!vm.count("fastest") && query->kind != lang::QueryKind::control_time_optimal)
-      return game::solve_query(*system, *query, solve_options);
-    fastest = game::solve_time_optimal(*system, *query, solve_options);
+    if (!fastest) return game::solve_query(*system, *query, solve_options);
+    game::solve_time_optimal(*fastest, *query, solve_options);
     if (fastest->limit) throw models::ResourceLimit(fastest->limit->message, fastest->limit->kind);
     return std::move(fastest->solved);
   }();
   if (const auto& limit = solved.result.limit) throw models::ResourceLimit(limit->message, limit->kind);
-  // The checker reads the synthesis game's system, not the time-optimal game's copy.
-  synthesis::RunChecker* run_checker = checker && !fastest ? &*checker : nullptr;
-  if (checker && fastest)
-    spdlog::warn("--fastest: runs are checked against the objective and its time bound only");
+  synthesis::RunChecker* run_checker = checker ? &*checker : nullptr;
   const report::SimulationContext context{
       *solved.graph, *query,         synth ? &*synth : nullptr, run_checker,
       options,       solved.seconds, vm.count("all-steps") > 0};

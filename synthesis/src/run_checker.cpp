@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <stdexcept>
 
 #include "gotiga/golog/interpreter.hpp"
 #include "gotiga/mtl2ta/grounding.hpp"
@@ -12,8 +13,29 @@ namespace gotiga::synthesis {
 namespace lang = models::language;
 namespace game = solver::game;
 
-RunChecker::RunChecker(Game& game) : game_(game), evaluator_(game.system().program) {
-  lang::CheckedSystem& system = game.system();
+namespace {
+
+// `extension` keeps every process, variable and clock of `base` at its index.
+void check_extends(const lang::CheckedSystem& base, const lang::CheckedSystem& extension) {
+  auto prefix = [](const auto& shorter, const auto& longer) {
+    return shorter.size() <= longer.size() &&
+           std::equal(shorter.begin(), shorter.end(), longer.begin(),
+                      [](const auto& a, const auto& b) { return a.name == b.name; });
+  };
+  if (!prefix(base.processes, extension.processes) || !prefix(base.variables, extension.variables) ||
+      !prefix(base.clocks, extension.clocks))
+    throw std::invalid_argument(
+        "the run checker's system does not extend the synthesis game's (processes, variables and clocks "
+        "must keep their indices)");
+}
+
+}  // namespace
+
+RunChecker::RunChecker(Game& game) : RunChecker(game, game.system()) {}
+
+RunChecker::RunChecker(Game& game, lang::CheckedSystem& system)
+    : game_(game), system_(system), evaluator_(system.program) {
+  if (&system != &game.system()) check_extends(game.system(), system);
   models::Diagnostics diagnostics;
   // The propositions of the word: every atom of the constraints, by its
   // UPPAAL expression over the combined network.
@@ -59,15 +81,16 @@ RunChecker::RunChecker(Game& game) : game_(game), evaluator_(game.system().progr
       if (o.constraint_name == c.name && !o.pending_variable.empty()) info.pending = slot(o.pending_variable);
     constraints_.push_back(info);
   }
-  for (const auto& p : system.processes) {
-    const auto t = static_cast<std::size_t>(p.template_index);
-    observer_process_.push_back(t < game.template_origins().size() &&
+  // The appended processes (after the game's) are no observers.
+  for (std::size_t k = 0; k < system.processes.size(); ++k) {
+    const auto t = static_cast<std::size_t>(system.processes[k].template_index);
+    observer_process_.push_back(k < game.system().processes.size() && t < game.template_origins().size() &&
                                 game.template_origins()[t] == TemplateOrigin::observer);
   }
 }
 
 std::int32_t RunChecker::slot(const std::string& variable) const {
-  const auto& vars = game_.system().variables;
+  const auto& vars = system_.variables;
   for (std::size_t k = 0; k < vars.size(); ++k)
     if (vars[k].name == variable) return static_cast<std::int32_t>(k);
   return -1;

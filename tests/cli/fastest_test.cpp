@@ -45,4 +45,14 @@ TEST(Fastest, SimulateRunsNeverExceedIt) {
       std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("every run before 13"), std::string::npos) << r.out;
+  // The runs of the time-optimal game are checked like plain simulate's.
+  EXPECT_NE(r.out.find("constraints (MTL reference evaluator): 0 violations (no_uncalibrated_pick: 0, "
+                       "calibrate_where_spacious: 0)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("program (Golog interpreter): 0 runs not a program trace, 0 with final fluents "
+                       "different"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
 }

@@ -81,6 +81,14 @@ std::unique_ptr<SolvedTimeOptimal> solve_time_optimal(const lang::CheckedSystem&
                                                       const lang::CheckedQuery& query,
                                                       const QueryOptions& options) {
   const auto start = std::chrono::steady_clock::now();
+  std::unique_ptr<SolvedTimeOptimal> out = time_optimal_model(system, query);
+  solve_time_optimal(*out, query, options);
+  out->seconds = models::seconds_since(start);
+  return out;
+}
+
+std::unique_ptr<SolvedTimeOptimal> time_optimal_model(const lang::CheckedSystem& system,
+                                                      const lang::CheckedQuery& query) {
   if (!system.network)
     throw models::InputError(query.where,
                              "a time-optimal query needs the model's network to add its clock to");
@@ -97,26 +105,28 @@ std::unique_ptr<SolvedTimeOptimal> solve_time_optimal(const lang::CheckedSystem&
   out->system = lang::check_network(out->network, diagnostics);
   diagnostics.throw_if_errors();
   if (query.time_bound.constant) out->bound = *query.time_bound.constant;
+  return out;
+}
 
-  BoundedGames games(*out, query, options);
-  auto finish = [&] {
-    out->seconds = models::seconds_since(start);
-    return std::move(out);
-  };
+void solve_time_optimal(SolvedTimeOptimal& out, const lang::CheckedQuery& query,
+                        const QueryOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  BoundedGames games(out, query, options);
+  auto finish = [&] { out.seconds = models::seconds_since(start); };
   // Every T >= high is won (with <= T), every T < low is lost.
   std::int64_t high = 0, low = 0;
-  if (out->bound) {
-    high = *out->bound;
+  if (out.bound) {
+    high = *out.bound;
     if (!games.wins(high, false)) return finish();
   } else {
     if (!games.wins(std::nullopt, false)) return finish();
     for (high = 1; !games.wins(high, false); high *= 2) {
-      if (out->limit) return finish();
+      if (out.limit) return finish();
       low = high + 1;
       if (high >= max_optimal_time) {
-        out->limit = SearchLimit{models::LimitKind::unspecified,
-                                 "the optimal time exceeds " + std::to_string(max_optimal_time) +
-                                     " (give an upper bound u in control_t*(u): ...)"};
+        out.limit = SearchLimit{models::LimitKind::unspecified,
+                                "the optimal time exceeds " + std::to_string(max_optimal_time) +
+                                    " (give an upper bound u in control_t*(u): ...)"};
         return finish();
       }
     }
@@ -125,24 +135,24 @@ std::unique_ptr<SolvedTimeOptimal> solve_time_optimal(const lang::CheckedSystem&
     const std::int64_t middle = low + (high - low) / 2;
     if (games.wins(middle, false))
       high = middle;
-    else if (out->limit)
+    else if (out.limit)
       return finish();
     else
       low = middle + 1;
   }
   // Winning is constant on each open interval (n, n+1): winning before
   // `high` means winning within any T > high - 1, never at high - 1 itself.
-  out->winning = true;
-  out->value = high;
-  out->attained = true;
+  out.winning = true;
+  out.value = high;
+  out.attained = true;
   if (high > 0 && games.wins(high, true)) {
-    out->value = high - 1;
-    out->attained = false;
-  } else if (!out->limit && !games.last_was(high)) {
+    out.value = high - 1;
+    out.attained = false;
+  } else if (!out.limit && !games.last_was(high)) {
     games.wins(high, false);  // the strategy kept wins within `high`
   }
-  if (out->limit) out->winning = false;
-  return finish();
+  if (out.limit) out.winning = false;
+  finish();
 }
 
 }  // namespace gotiga::solver::game

@@ -66,6 +66,14 @@ class RunChecker {
   // Compiles what it needs into game.system() (call it before a ZoneGraph is
   // built on the system). Throws models::InputError if an atom does not compile.
   explicit RunChecker(Game& game);
+  // The same on `system`, a copy of game.system()'s network with processes
+  // appended last (the time-optimal game's, solver/game/time_optimal.hpp),
+  // so that every process, variable and clock of the game keeps its index:
+  // runs of a graph on `system` are the game's runs plus the appended
+  // processes' clocks, which the checks never read. Compiles into `system`
+  // (before a ZoneGraph is built on it). Throws std::invalid_argument if
+  // `system` does not extend the game's system so.
+  RunChecker(Game& game, models::language::CheckedSystem& system);
 
   // `finished`: the run reached the goal (the word ends there, no obligation
   // may be open); otherwise constraints that fail only because an obligation
@@ -108,6 +116,7 @@ class RunChecker {
   [[nodiscard]] std::int32_t slot(const std::string& variable) const;
 
   Game& game_;
+  models::language::CheckedSystem& system_;  // game_.system() or an extension of it
   models::language::Evaluator evaluator_;
   std::vector<AtomPredicate> atoms_;
   std::vector<Fluent> fluents_;

@@ -60,4 +60,13 @@ std::unique_ptr<SolvedTimeOptimal> solve_time_optimal(const models::language::Ch
                                                       const models::language::CheckedQuery& query,
                                                       const QueryOptions& options = {});
 
+// The same in two steps, for callers that compile predicates of their own
+// into the time-optimal game's system before its zone graphs are built
+// (synthesis::RunChecker): the model with gotiga_Time (out.system; throws as
+// above), then the games on it.
+std::unique_ptr<SolvedTimeOptimal> time_optimal_model(const models::language::CheckedSystem& system,
+                                                      const models::language::CheckedQuery& query);
+void solve_time_optimal(SolvedTimeOptimal& out, const models::language::CheckedQuery& query,
+                        const QueryOptions& options = {});
+
 }  // namespace gotiga::solver::game
