@@ -64,9 +64,9 @@ int run_verify(const po::variables_map& vm) {
     if (lang::is_control_query(q->kind)) {
       o.status = "needs_solve";
       o.message = std::string("'") + lang::query_kind_name(q->kind) +
-                  "' is a timed-game query, answered by `gotiga solve " + model +
-                  (query_path.empty() ? "" : " " + query_path) + " --query " + std::to_string(q->index + 1) +
-                  "`";
+                  "' is a timed-game query, answered by `gotiga solve " + models::shell_word(model) +
+                  (query_path.empty() ? "" : " " + models::shell_word(query_path)) + " --query " +
+                  std::to_string(q->index + 1) + "`";
       print_diagnostics({models::Diagnostic{models::Severity::warning, q->where, o.message}});
     } else {
       any_checked = true;

@@ -1,5 +1,9 @@
 #include "gotiga/models/text.hpp"
 
+#include <algorithm>
+#include <cctype>
+#include <string_view>
+
 namespace gotiga::models {
 
 std::string join(const std::vector<std::string>& parts, const std::string& separator) {
@@ -63,6 +67,17 @@ std::string dot_quoted(const std::string& s) {
     }
   }
   return out + "\"";
+}
+
+std::string shell_word(const std::string& s) {
+  const bool plain = !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) ||
+           std::string_view("_./-+=:,@%").find(c) != std::string_view::npos;
+  });
+  if (plain) return s;
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
 }
 
 }  // namespace gotiga::models

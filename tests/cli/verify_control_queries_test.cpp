@@ -71,3 +71,13 @@ TEST(VerifyControlQueries, OnlyControlQueriesExitTwoBecauseNothingWasChecked) {
   const std::string only = dir.write("only.q", "control: A<> P.B\n");
   EXPECT_EQ(run_gotiga("verify " + m + " " + only).exit_code, 2);
 }
+
+// The suggested command can be pasted into a shell: a path with a space is quoted.
+TEST(VerifyControlQueries, TheSuggestedSolveCommandQuotesPathsWithSpaces) {
+  TempDir dir;
+  const std::string m = dir.write("my model.xml", model);
+  const std::string q = dir.write("my queries.q", "control: A<> P.B\n");
+  auto r = run_gotiga("verify '" + m + "' '" + q + "'");
+  EXPECT_NE(r.err.find("answered by `gotiga solve '" + m + "' '" + q + "' --query 1`"), std::string::npos)
+      << r.err;
+}

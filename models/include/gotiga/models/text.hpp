@@ -22,4 +22,9 @@ std::string json_quoted(const std::string& s);
 // A Graphviz string literal: quotes and backslashes escaped, line breaks as \n.
 std::string dot_quoted(const std::string& s);
 
+// `s` as one word of a POSIX shell command line, for commands gotiga suggests:
+// unchanged when it is only letters, digits and _ . / - + = : , @ %, else in
+// single quotes (a ' inside as '\'').
+std::string shell_word(const std::string& s);
+
 }  // namespace gotiga::models
