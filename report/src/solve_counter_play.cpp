@@ -205,49 +205,44 @@ SolveLossExplanation explain_lost_query(solver::ZoneGraph& graph, const game::Ob
   PlayChecker checker(graph, objective);
   std::optional<game::CounterPlay> best;
   std::uint64_t best_seed = 0;
-  std::size_t steps = 0, cut = 0, zeno = 0, rejected = 0;
+  std::size_t rejected = 0;
   std::string first_rejection;
-  for (std::uint64_t seed = 1; seed <= options.plays && steps < options.max_total_steps; ++seed) {
-    std::mt19937_64 random(seed);
-    game::CounterPlay play = player.play(random, play_options);
-    ++explanation.plays;
-    steps += play.run.steps.size();
-    cut += play.run.outcome == game::RunOutcome::max_steps;
-    zeno += play.outcome == game::CounterPlayOutcome::zeno;
-    if (game::refutes_verdict(play.outcome)) {
-      explanation.unconfirmed = "counter-play " + std::to_string(seed) + " lets the controller win (" +
-                                game::counter_play_outcome_name(play.outcome) + ": " + play.run.message +
-                                "): the verdict is wrong, a bug of gotiga's";
-      explanation.refuted = true;
-      return explanation;
-    }
-    // Only a play the environment has won explains the loss; one cut at the step limit proves nothing.
-    const bool violated = play.outcome == game::CounterPlayOutcome::violated;
-    const bool stuck = play.outcome == game::CounterPlayOutcome::goal_not_reached &&
-                       play.run.outcome == game::RunOutcome::deadlock;
-    if (!violated && !stuck) continue;
-    const std::string why = checker.check(play.run, violated ? safety_fails : goal_never);
-    if (!why.empty()) {
-      if (first_rejection.empty()) first_rejection = "seed " + std::to_string(seed) + ": " + why;
-      ++rejected;
-      continue;
-    }
-    // The shortest play, then the lowest seed.
-    if (!best || play.run.steps.size() < best->run.steps.size()) {
-      best = std::move(play);
-      best_seed = seed;
-    }
-  }
+  const game::SeededPlayCounts counts = game::play_seeded(
+      player, play_options, options.plays, options.max_total_steps,
+      [&](std::uint64_t seed, game::CounterPlay& play) {
+        if (game::refutes_verdict(play.outcome)) {
+          explanation.unconfirmed = game::refutation_text(seed, play);
+          explanation.refuted = true;
+          return false;
+        }
+        // Only a play the environment has won explains the loss.
+        if (!game::environment_won(play)) return true;
+        const bool violated = play.outcome == game::CounterPlayOutcome::violated;
+        const std::string why = checker.check(play.run, violated ? safety_fails : goal_never);
+        if (!why.empty()) {
+          if (first_rejection.empty()) first_rejection = "seed " + std::to_string(seed) + ": " + why;
+          ++rejected;
+          return true;
+        }
+        // The shortest play, then the lowest seed.
+        if (!best || play.run.steps.size() < best->run.steps.size()) {
+          best = std::move(play);
+          best_seed = seed;
+        }
+        return true;
+      });
+  explanation.plays = counts.plays;
+  if (explanation.refuted) return explanation;
   if (best) {
     explanation.counter_play = counter_play_of(
         graph, best->run, best->outcome == game::CounterPlayOutcome::violated ? safety_fails : goal_never,
         best_seed);
   } else {
-    explanation.unconfirmed = "none of " + std::to_string(explanation.plays) +
-                              " counter-plays was confirmed by re-simulation (" + std::to_string(cut) +
-                              " cut at " + std::to_string(options.max_steps) + " steps, " +
-                              std::to_string(zeno) + " Zeno, " + std::to_string(rejected) + " rejected" +
-                              (first_rejection.empty() ? "" : ", first: " + first_rejection) + ")";
+    explanation.unconfirmed =
+        "none of " + std::to_string(explanation.plays) + " counter-plays was confirmed by re-simulation (" +
+        std::to_string(counts.cut) + " cut at " + std::to_string(options.max_steps) + " steps, " +
+        std::to_string(counts.zeno) + " Zeno, " + std::to_string(rejected) + " rejected" +
+        (first_rejection.empty() ? "" : ", first: " + first_rejection) + ")";
   }
   return explanation;
 }

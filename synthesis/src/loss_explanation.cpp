@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <deque>
 #include <map>
-#include <random>
 #include <tuple>
 
 #include "gotiga/golog/interpreter.hpp"
@@ -87,12 +86,6 @@ bool unfinished(const Game& game, const CounterPlayCheck& check) {
   return r.executable && !r.trace;
 }
 
-// The play ended where nobody can move and time cannot pass, before the goal.
-bool ends_in_deadlock(const game::CounterPlay& play) {
-  return play.outcome == game::CounterPlayOutcome::goal_not_reached &&
-         play.run.outcome == game::RunOutcome::deadlock;
-}
-
 struct Candidate {
   CounterPlayExplanation explanation;
   // Lower is better: the break is the environment's doing; it breaks one
@@ -123,7 +116,7 @@ std::optional<Candidate> confirmed(Game& game, RunChecker& checker, solver::Zone
         found = true;
       }
     }
-  } else if (!violated && ends_in_deadlock(play) && unfinished(game, check)) {
+  } else if (!violated && game::environment_won(play) && unfinished(game, check)) {
     e.violates = game.program() ? program_final_name : goal_name;
     e.at = word.size() - 1;
   } else {
@@ -233,42 +226,34 @@ LossExplanation explain_loss(Game& game, RunChecker& checker, solver::ZoneGraph&
   play_options.max_steps = options.max_steps;
   play_options.controller_move = options.controller_move;
   std::optional<Candidate> best;
-  std::size_t zeno = 0, cut = 0;
-  std::size_t steps = 0;
-  for (std::uint64_t seed = 1; seed <= options.plays && steps < options.max_total_steps; ++seed) {
-    std::mt19937_64 random(seed);
-    const game::CounterPlay play = player.play(random, play_options);
-    ++explanation.plays;
-    steps += play.run.steps.size();
-    zeno += play.outcome == game::CounterPlayOutcome::zeno;
-    cut += play.run.outcome == game::RunOutcome::max_steps;
-    // Only a play the environment has won explains the loss (a play cut at
-    // the step limit proves nothing); only those are checked.
-    const bool won = play.outcome == game::CounterPlayOutcome::violated || ends_in_deadlock(play);
-    std::optional<CounterPlayCheck> check;
-    if (won)
-      check.emplace(
-          checker.check_counter_play(graph, play.run, play.outcome == game::CounterPlayOutcome::violated));
-    if (game::refutes_verdict(play.outcome) || (check && check->refutes())) {
-      explanation.refuted = true;
-      explanation.unconfirmed = "counter-play " + std::to_string(seed) + " lets the controller win (" +
-                                game::counter_play_outcome_name(play.outcome) + ": " + play.run.message +
-                                "): the verdict is wrong, a bug of gotiga's";
-      best.reset();
-      break;
-    }
-    if (!check) continue;
-    std::optional<Candidate> c = confirmed(game, checker, graph, play, *check, seed);
-    if (c && (!best || c->rank < best->rank)) best = std::move(c);
-  }
+  const game::SeededPlayCounts counts =
+      game::play_seeded(player, play_options, options.plays, options.max_total_steps,
+                        [&](std::uint64_t seed, game::CounterPlay& play) {
+                          // Only a play the environment has won explains the loss; only those are checked.
+                          std::optional<CounterPlayCheck> check;
+                          if (game::environment_won(play))
+                            check.emplace(checker.check_counter_play(
+                                graph, play.run, play.outcome == game::CounterPlayOutcome::violated));
+                          if (game::refutes_verdict(play.outcome) || (check && check->refutes())) {
+                            explanation.refuted = true;
+                            explanation.unconfirmed = game::refutation_text(seed, play);
+                            best.reset();
+                            return false;
+                          }
+                          if (!check) return true;
+                          std::optional<Candidate> c = confirmed(game, checker, graph, play, *check, seed);
+                          if (c && (!best || c->rank < best->rank)) best = std::move(c);
+                          return true;
+                        });
+  explanation.plays = counts.plays;
   if (best) {
     explanation.counter_play = std::move(best->explanation);
   } else if (!explanation.refuted) {
     explanation.unconfirmed = "none of " + std::to_string(explanation.plays) +
                               " counter-plays was confirmed by the reference evaluator" +
                               (game.program() ? " and the Golog interpreter" : "") + " (" +
-                              std::to_string(zeno) + " Zeno, " + std::to_string(cut) + " cut at " +
-                              std::to_string(options.max_steps) + " steps)";
+                              std::to_string(counts.zeno) + " Zeno, " + std::to_string(counts.cut) +
+                              " cut at " + std::to_string(options.max_steps) + " steps)";
   }
   explanation.never_finishes = never_finishes(game, options);
   return explanation;

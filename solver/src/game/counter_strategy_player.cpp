@@ -287,4 +287,32 @@ CounterPlay CounterStrategyPlayer::play(std::mt19937_64& engine, const CounterPl
   return play;
 }
 
+bool environment_won(const CounterPlay& play) {
+  return play.outcome == CounterPlayOutcome::violated ||
+         (play.outcome == CounterPlayOutcome::goal_not_reached && play.run.outcome == RunOutcome::deadlock);
+}
+
+std::string refutation_text(std::uint64_t seed, const CounterPlay& play) {
+  return "counter-play " + std::to_string(seed) + " lets the controller win (" +
+         counter_play_outcome_name(play.outcome) + ": " + play.run.message +
+         "): the verdict is wrong, a bug of gotiga's";
+}
+
+SeededPlayCounts play_seeded(CounterStrategyPlayer& player, const CounterPlayOptions& options,
+                             std::size_t plays, std::size_t max_total_steps,
+                             const std::function<bool(std::uint64_t, CounterPlay&)>& visit) {
+  SeededPlayCounts counts;
+  std::size_t steps = 0;
+  for (std::uint64_t seed = 1; seed <= plays && steps < max_total_steps; ++seed) {
+    std::mt19937_64 random(seed);
+    CounterPlay play = player.play(random, options);
+    ++counts.plays;
+    steps += play.run.steps.size();
+    counts.cut += play.run.outcome == RunOutcome::max_steps;
+    counts.zeno += play.outcome == CounterPlayOutcome::zeno;
+    if (!visit(seed, play)) break;
+  }
+  return counts;
+}
+
 }  // namespace gotiga::solver::game

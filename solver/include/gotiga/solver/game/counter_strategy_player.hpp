@@ -20,6 +20,8 @@
 // A run that reaches the goal, or a point outside the environment's losing
 // region, refutes the verdict; StrategyPlayer's outcomes name how it ended.
 
+#include <cstdint>
+#include <functional>
 #include <random>
 #include <string>
 #include <unordered_map>
@@ -86,5 +88,27 @@ class CounterStrategyPlayer {
   std::unordered_map<DiscreteId, std::unique_ptr<StateCache>> caches_;
   std::int32_t horizon_ = 1;
 };
+
+// The environment won `play`: the objective was violated, or nobody could
+// move and time could not pass before the goal. (A play cut at the step
+// limit proves nothing.)
+[[nodiscard]] bool environment_won(const CounterPlay& play);
+
+// "counter-play SEED lets the controller win (...): the verdict is wrong, a
+// bug of gotiga's", for a play with refutes_verdict(play.outcome).
+[[nodiscard]] std::string refutation_text(std::uint64_t seed, const CounterPlay& play);
+
+struct SeededPlayCounts {
+  std::size_t plays = 0;
+  std::size_t cut = 0;   // at options.max_steps
+  std::size_t zeno = 0;  // CounterPlayOutcome::zeno
+};
+
+// The plays that explain a lost game: seeds 1, 2, ..., each play handed to
+// `visit(seed, play)`, until `visit` returns false, `plays` plays were
+// played or `max_total_steps` steps in all.
+SeededPlayCounts play_seeded(CounterStrategyPlayer& player, const CounterPlayOptions& options,
+                             std::size_t plays, std::size_t max_total_steps,
+                             const std::function<bool(std::uint64_t, CounterPlay&)>& visit);
 
 }  // namespace gotiga::solver::game
